@@ -1,0 +1,66 @@
+// propwave run CASE.toml --out DIR: the whole study (method.md steps 1-7) with report.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include "commands.hpp"
+#include "figures.hpp"
+#include "progress.hpp"
+#include "propwave/io/case_file.hpp"
+#include "propwave/io/files.hpp"
+#include "propwave/io/report.hpp"
+#include "propwave/io/results.hpp"
+
+namespace propwave::app {
+
+Action add_run(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "run",
+      "Run every case of a study (wave length x steepness x motion configuration) and write\n"
+      "DIR/summary.csv, summary.json, selfprop.csv, openwater.csv, timeseries/<case>.csv,\n"
+      "cases/<case>.json and report.md with figures/. Prints the summary.");
+  struct Opts {
+    std::string file, out = "out", format = "table";
+    int jobs = 1;
+    bool resume = false, no_figures = false, quiet = false;
+  };
+  auto o = std::make_shared<Opts>();
+  cmd->add_option("case", o->file, "Study case file (TOML)")->required();
+  cmd->add_option("--out,-o", o->out, "Output folder")->capture_default_str();
+  cmd->add_option("--jobs,-j", o->jobs, "Cases run at once (0 = one per core)")
+      ->check(CLI::Range(0, 256))
+      ->capture_default_str();
+  cmd->add_flag("--resume", o->resume, "Keep cases already finished in DIR with the same inputs");
+  cmd->add_flag("--no-figures", o->no_figures, "Skip the figures (report without pictures)");
+  cmd->add_flag("--quiet,-q", o->quiet, "No progress output");
+  add_format_option(*cmd, o->format);
+  return [o] {
+    const auto format = io::parse_output_format(o->format);
+    const StudyConfig cfg = io::read_case_file(o->file);
+    const nlohmann::json inputs = io::resolved_inputs(cfg);
+    RunOptions ro;
+    ro.jobs = o->jobs == 0 ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency())) : o->jobs;
+    ro.resume = o->resume;
+    ro.fingerprint = io::fingerprint(inputs.dump());
+    const std::filesystem::path dir = o->out;
+    std::filesystem::create_directories(dir);
+    io::DirectoryCaseStore store(dir, cfg);
+    TerminalProgress progress(stderr, o->quiet);
+    const StudyResult res = run_study(cfg, ro, store, progress);
+    progress.finish();
+    io::write_study_tables(dir, cfg, res, inputs);
+    FigureOutcome figs;
+    if (o->no_figures) figs.note = "Figures were not drawn (--no-figures).";
+    else figs = make_figures(dir);
+    io::write_file_atomic(dir / "report.md", io::report_markdown(cfg, res, figs.files, figs.note));
+    if (!o->quiet && !figs.note.empty()) std::cerr << "propwave: " << figs.note << "\n";
+    std::cout << io::render(io::summary_table(res.cases), format);
+    if (!o->quiet)
+      std::cerr << "propwave: " << res.cases.size() << " cases (" << res.skipped
+                << " kept from an earlier run); results in " << dir.string() << "\n";
+    return 0;
+  };
+}
+
+}  // namespace propwave::app

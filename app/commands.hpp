@@ -1,0 +1,21 @@
+#pragma once
+// The command-line program is thin: each command parses its options, calls the library and
+// prints. Errors propagate as exceptions; main turns them into exit codes.
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace propwave::app {
+
+using Action = std::function<int()>;
+
+// Each registers a subcommand on 'app' and returns what to run when it is chosen.
+Action add_selfprop(CLI::App& app);
+Action add_run(CLI::App& app);
+Action add_verify(CLI::App& app);
+
+// Shared option: --format table|csv|json.
+void add_format_option(CLI::App& cmd, std::string& format);
+
+}  // namespace propwave::app

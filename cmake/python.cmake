@@ -1,0 +1,22 @@
+# Figures are drawn by tools/figures.py with matplotlib. Find an interpreter that has it;
+# the program also honours PROPWAVE_PYTHON at run time.
+set(PROPWAVE_PYTHON "" CACHE FILEPATH "Python interpreter with matplotlib for figures")
+if(NOT PROPWAVE_PYTHON)
+  foreach(candidate /usr/bin/python3 python3)
+    find_program(_pw_py NAMES ${candidate} NO_CACHE)
+    if(_pw_py)
+      execute_process(COMMAND ${_pw_py} -c "import matplotlib, numpy"
+                      RESULT_VARIABLE _pw_rc OUTPUT_QUIET ERROR_QUIET)
+      if(_pw_rc EQUAL 0)
+        set(PROPWAVE_PYTHON ${_pw_py} CACHE FILEPATH "" FORCE)
+        break()
+      endif()
+    endif()
+    unset(_pw_py)
+  endforeach()
+endif()
+if(PROPWAVE_PYTHON)
+  message(STATUS "propwave: figures with ${PROPWAVE_PYTHON}")
+else()
+  message(STATUS "propwave: no Python with matplotlib found; reports will have no figures")
+endif()

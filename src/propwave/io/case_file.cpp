@@ -1,0 +1,228 @@
+#include "propwave/io/case_file.hpp"
+
+#include <cmath>
+
+#include "propwave/core/constants.hpp"
+#include "propwave/core/error.hpp"
+#include "propwave/io/csv.hpp"
+#include "propwave/io/tables.hpp"
+#include "propwave/io/toml_reader.hpp"
+
+namespace propwave::io {
+namespace {
+
+Ship read_ship(TomlSection s, double g) {
+  Ship ship;
+  ship.name = s.string_or("name", "ship", "a name");
+  ship.lpp_m = s.positive("lpp_m", "the length between perpendiculars in m (> 0)");
+  ship.beam_m = s.positive("beam_m", "the beam in m (> 0)");
+  ship.draft_m = s.positive("draft_m", "the draft in m (> 0)");
+  ship.displacement_m3 = s.positive("displacement_m3", "the displaced volume in m^3 (> 0)");
+  ship.scale = s.number_in("scale", 1.0, 1.0, 1000.0, "the model scale ratio (full/model, >= 1)");
+  const bool has_k = s.has("kyy_over_L"), has_km = s.has("kyy_m");
+  if (has_k == has_km) s.fail_missing("kyy_over_L", "exactly one of kyy_over_L or kyy_m");
+  ship.kyy_m = has_k ? s.positive("kyy_over_L", "kyy/L (> 0)") * ship.lpp_m
+                     : s.positive("kyy_m", "the pitch radius of gyration in m (> 0)");
+  const bool has_v = s.has("speed_mps"), has_fr = s.has("froude");
+  if (has_v == has_fr) s.fail_missing("speed_mps", "exactly one of speed_mps or froude");
+  ship.speed_mps = has_v ? s.positive("speed_mps", "the ship speed in m/s (> 0)")
+                         : s.positive("froude", "the Froude number Vs/sqrt(g L) (> 0)") *
+                               std::sqrt(g * ship.lpp_m);
+  ship.lcg_from_midship_m = s.number_or("lcg_from_midship_m", 0.0, "LCG in m, + forward of midship");
+  ship.vcg_m = s.number_or("vcg_m", 0.0, "the CG height above the calm waterline in m");
+  s.finish();
+  return ship;
+}
+
+Water read_water(std::optional<TomlSection> s, std::string& label) {
+  if (!s) {
+    label = "fresh water at 15 C (default)";
+    return fresh_water(15.0);
+  }
+  const std::string preset = s->choice("preset", {"fresh", "sea"}, std::string("fresh"));
+  const double T = s->number_in("temperature_C", 15.0, 0.0, 40.0, "a temperature in deg C, 0 to 40");
+  Water w;
+  if (preset == "sea") {
+    const double S = s->number_in("salinity_gpkg", 35.0, 0.0, 42.0, "salinity in g/kg, 0 to 42");
+    w = sea_water(T, S);
+    label = "sea water at " + format_number(T) + " C, S = " + format_number(S) + " g/kg";
+  } else {
+    w = fresh_water(T);
+    label = "fresh water at " + format_number(T) + " C";
+  }
+  if (auto rho = s->opt_number("density_kgpm3", "a density in kg/m^3")) {
+    if (!(*rho > 0)) s->fail("density_kgpm3", format_number(*rho), "a positive density in kg/m^3");
+    w.density_kgpm3 = *rho;
+    label += ", density set to " + format_number(*rho) + " kg/m^3";
+  }
+  if (auto nu = s->opt_number("kinematic_viscosity_m2ps", "a kinematic viscosity in m^2/s")) {
+    if (!(*nu > 0)) s->fail("kinematic_viscosity_m2ps", format_number(*nu), "a positive viscosity");
+    w.kinematic_viscosity_m2ps = *nu;
+  }
+  w.gravity_mps2 = s->number_in("gravity_mps2", standard_gravity, 9.7, 9.9, "g in m/s^2 (9.7 to 9.9)");
+  s->finish();
+  return w;
+}
+
+Eigen::Vector3d read_vec3(TomlSection& s, const std::string& key, const std::string& expected) {
+  const auto v = s.number_list(key, expected);
+  if (v.size() != 3) s.fail(key, std::to_string(v.size()) + " numbers", expected);
+  return {v[0], v[1], v[2]};
+}
+
+void read_propeller(TomlSection s, StudyConfig& cfg) {
+  auto& p = cfg.propeller;
+  p.name = s.string_or("name", "propeller", "a name");
+  p.diameter_m = s.positive("diameter_m", "the propeller diameter in m (> 0)");
+  p.blades = static_cast<int>(s.integer("blades", 1, 20, "the number of blades, 1 to 20"));
+  p.pitch_ratio = s.number_in("pitch_ratio", 1.0, 0.1, 3.0, "P/D at 0.7R, 0.1 to 3");
+  p.sense = s.choice("rotation", {"right", "left"}, std::string("right")) == "right"
+                ? RotationSense::right_handed
+                : RotationSense::left_handed;
+  p.open_water = read_open_water_csv(
+      s.existing_path("open_water", "a CSV open-water table with columns J, KT, KQ or 10KQ"));
+  cfg.hub_position = read_vec3(s, "position_m", "[x, y, z] of the hub centre in the ship frame, m");
+  s.finish();
+}
+
+std::shared_ptr<const AddedResistanceSource> read_added(TomlSection& s) {
+  const std::string kind = s.choice("added", {"table"}, std::string("table"));
+  (void)kind;
+  return std::make_shared<SigmaAwTable>(
+      read_sigma_aw_csv(s.existing_path("sigma_aw_table", "a CSV with columns lambda_L, sigma_aw")));
+}
+
+void read_motions(TomlSection s, StudyConfig& cfg) {
+  const std::string source = s.choice("source", {"table"}, std::string("table"));
+  (void)source;
+  cfg.motions = std::make_shared<MotionRaoTable>(read_motion_csv(s.existing_path(
+      "table", "a CSV with columns lambda_L, heave_amp, heave_phase, pitch_amp, pitch_phase")));
+  cfg.phase_sign = s.choice("phase_sign", {"lag", "printed"}, std::string("lag")) == "lag"
+                       ? PhaseSign::lag
+                       : PhaseSign::printed;
+  cfg.pivot = s.choice("pivot", {"propeller", "cg"}, std::string("propeller")) == "cg"
+                  ? PitchPivot::cg
+                  : PitchPivot::propeller;
+  cfg.orbital_inflow = s.bool_or("orbital_inflow", false);
+  const std::string expected = "a list of \"none\", \"heave\", \"pitch\", \"heave+pitch\"";
+  std::vector<std::string> names{"none", "heave", "pitch", "heave+pitch"};
+  if (s.has("configurations")) names = s.string_list("configurations", expected);
+  for (const auto& n : names) {
+    auto m = parse_motion_config(n);
+    if (!m) s.fail("configurations", "\"" + n + "\"", expected);
+    cfg.configurations.push_back(*m);
+  }
+  s.finish();
+}
+
+void check_increasing(TomlSection& s, const std::string& key, const std::vector<double>& v) {
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (!(v[i] > 0.0)) s.fail(key, format_number(v[i]), "positive values");
+    if (i > 0 && !(v[i] > v[i - 1]))
+      s.fail(key, format_number(v[i]), "values in increasing order without repeats");
+  }
+}
+
+}  // namespace
+
+StudyConfig read_case_file(const std::filesystem::path& path) {
+  TomlSection root = open_toml(path);
+  StudyConfig cfg;
+  cfg.case_file = path;
+  if (auto st = root.opt_table("study")) {
+    cfg.name = st->string_or("name", path.stem().string(), "a name");
+    cfg.description = st->string_or("description", "", "a text");
+    st->finish();
+  } else {
+    cfg.name = path.stem().string();
+  }
+  cfg.water = read_water(root.opt_table("water"), cfg.water_label);
+  cfg.ship = read_ship(root.table("ship"), cfg.water.gravity_mps2);
+  read_propeller(root.table("propeller"), cfg);
+
+  TomlSection inter = root.table("interaction");
+  cfg.wake_fraction = inter.number_in("wake_fraction", NAN, 0.0, 0.95, "the wake fraction w, 0 to 0.95");
+  cfg.thrust_deduction =
+      inter.number_in("thrust_deduction", NAN, 0.0, 0.95, "the thrust deduction t, 0 to 0.95");
+  inter.finish();
+
+  TomlSection res = root.table("resistance");
+  cfg.calm_resistance_N = res.positive("calm_N", "the calm-water resistance R_c in N (> 0)");
+  cfg.added_resistance = read_added(res);
+  res.finish();
+
+  TomlSection waves = root.table("waves");
+  cfg.lambda_over_L = waves.number_list("lambda_over_L", "a list of positive lambda/L values");
+  cfg.H_over_lambda = waves.number_list("H_over_lambda", "a list of steepness values (numbers or \"1/60\")");
+  check_increasing(waves, "lambda_over_L", cfg.lambda_over_L);
+  for (double h : cfg.H_over_lambda)
+    if (!(h > 0.0 && h <= 1.0 / 7.0))
+      waves.fail("H_over_lambda", format_number(h), "steepness in (0, 1/7] (the breaking limit)");
+  waves.finish();
+
+  read_motions(root.table("motions"), cfg);
+
+  TomlSection solver = root.table("solver");
+  cfg.solver_name = solver.string("name", "a solver name");
+  cfg.solver_settings = solver.settings("settings");
+  solver.finish();
+  // Build the solver once here so that an unknown name or bad setting fails at read time.
+  (void)make_solver(cfg.solver_name, cfg.solver_settings);
+
+  if (auto t = root.opt_table("time")) {
+    cfg.time.startup_periods = static_cast<int>(t->integer_or("startup_periods", 1, 0, 100, "an integer 0 to 100"));
+    cfg.time.encounter_periods = static_cast<int>(t->integer_or("encounter_periods", 3, 1, 100, "an integer 1 to 100"));
+    cfg.time.degrees_per_step = t->number_in("degrees_per_step", 1.0, 0.01, 30.0, "degrees of shaft rotation per step, 0.01 to 30");
+    cfg.time.output_every = static_cast<int>(t->integer_or("output_every", 1, 1, 100000, "a positive integer"));
+    t->finish();
+  }
+  root.finish();
+  return cfg;
+}
+
+nlohmann::json resolved_inputs(const StudyConfig& cfg) {
+  using nlohmann::json;
+  json j;
+  j["study"] = {{"name", cfg.name}, {"description", cfg.description}, {"case_file", cfg.case_file.string()}};
+  const Ship& s = cfg.ship;
+  j["ship"] = {{"name", s.name}, {"lpp_m", s.lpp_m}, {"beam_m", s.beam_m}, {"draft_m", s.draft_m},
+               {"displacement_m3", s.displacement_m3}, {"kyy_m", s.kyy_m}, {"scale", s.scale},
+               {"speed_mps", s.speed_mps}, {"froude", s.froude()},
+               {"lcg_from_midship_m", s.lcg_from_midship_m}, {"vcg_m", s.vcg_m}};
+  j["water"] = {{"label", cfg.water_label}, {"density_kgpm3", cfg.water.density_kgpm3},
+                {"kinematic_viscosity_m2ps", cfg.water.kinematic_viscosity_m2ps},
+                {"gravity_mps2", cfg.water.gravity_mps2}};
+  const auto& p = cfg.propeller;
+  j["propeller"] = {{"name", p.name}, {"diameter_m", p.diameter_m}, {"blades", p.blades},
+                    {"pitch_ratio", p.pitch_ratio},
+                    {"rotation", p.sense == RotationSense::right_handed ? "right" : "left"},
+                    {"position_m", {cfg.hub_position.x(), cfg.hub_position.y(), cfg.hub_position.z()}},
+                    {"open_water", {{"file", p.open_water.origin()}, {"J", p.open_water.J()},
+                                    {"KT", p.open_water.KT_points()}, {"KQ", p.open_water.KQ_points()}}}};
+  j["interaction"] = {{"wake_fraction", cfg.wake_fraction}, {"thrust_deduction", cfg.thrust_deduction}};
+  json sig = json::array();
+  for (double lol : cfg.lambda_over_L) sig.push_back({{"lambda_L", lol}, {"sigma_aw", cfg.added_resistance->sigma_aw(lol)}});
+  j["resistance"] = {{"calm_N", cfg.calm_resistance_N}, {"added", cfg.added_resistance->name()}, {"sigma_aw", sig}};
+  j["waves"] = {{"lambda_over_L", cfg.lambda_over_L}, {"H_over_lambda", cfg.H_over_lambda}};
+  json rao = json::array();
+  for (double lol : cfg.lambda_over_L) {
+    const MotionRao r = cfg.motions->at(lol);
+    rao.push_back({{"lambda_L", lol}, {"heave_amp", r.heave_amp}, {"heave_phase", r.heave_phase},
+                   {"pitch_amp", r.pitch_amp}, {"pitch_phase", r.pitch_phase}});
+  }
+  json configs = json::array();
+  for (auto m : cfg.configurations) configs.push_back(to_string(m));
+  j["motions"] = {{"source", cfg.motions->name()}, {"transfer_functions", rao},
+                  {"phase_sign", to_string(cfg.phase_sign)}, {"pivot", to_string(cfg.pivot)},
+                  {"orbital_inflow", cfg.orbital_inflow}, {"configurations", configs}};
+  json settings = json::object();
+  for (const auto& [k, v] : cfg.solver_settings.values())
+    std::visit([&](const auto& x) { settings[k] = x; }, v);
+  j["solver"] = {{"name", cfg.solver_name}, {"settings", settings}};
+  j["time"] = {{"startup_periods", cfg.time.startup_periods},
+               {"encounter_periods", cfg.time.encounter_periods},
+               {"degrees_per_step", cfg.time.degrees_per_step}, {"output_every", cfg.time.output_every}};
+  return j;
+}
+
+}  // namespace propwave::io

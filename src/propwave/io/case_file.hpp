@@ -1,0 +1,18 @@
+#pragma once
+// The study case file (TOML), documented key by key in docs/case-file.md.
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "propwave/study/config.hpp"
+
+namespace propwave::io {
+
+// Reads and checks the whole file; every table it names is read too. Throws InputError.
+StudyConfig read_case_file(const std::filesystem::path& path);
+
+// Everything the results depend on, including the contents of the tables, as JSON: written
+// into summary.json and hashed into the resume fingerprint.
+nlohmann::json resolved_inputs(const StudyConfig& cfg);
+
+}  // namespace propwave::io

@@ -1,0 +1,104 @@
+#include "propwave/io/result_table.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "propwave/core/error.hpp"
+#include "propwave/io/csv.hpp"
+
+namespace propwave::io {
+
+OutputFormat parse_output_format(const std::string& s) {
+  if (s == "table") return OutputFormat::table;
+  if (s == "csv") return OutputFormat::csv;
+  if (s == "json") return OutputFormat::json;
+  throw InputError("command line", "--format", "\"" + s + "\"", "one of table, csv, json");
+}
+
+void ResultTable::add(std::vector<Cell> row) {
+  if (row.size() != columns.size()) throw Error("ResultTable: row width differs from columns");
+  rows.push_back(std::move(row));
+}
+
+nlohmann::json ResultTable::to_json() const {
+  nlohmann::json arr = nlohmann::json::array();
+  for (const auto& r : rows) {
+    nlohmann::json o = nlohmann::json::object();
+    for (std::size_t i = 0; i < columns.size(); ++i) {
+      if (auto d = std::get_if<double>(&r[i])) {
+        if (!std::isfinite(*d)) throw NumericalError("refusing to write a non-finite " + columns[i]);
+        o[columns[i]] = *d;
+      } else {
+        o[columns[i]] = std::get<std::string>(r[i]);
+      }
+    }
+    arr.push_back(std::move(o));
+  }
+  return arr;
+}
+
+namespace {
+std::string cell_text(const Cell& c, bool pretty) {
+  if (auto d = std::get_if<double>(&c)) return pretty ? fmt::format("{:.6g}", *d) : format_number(*d);
+  return std::get<std::string>(c);
+}
+}  // namespace
+
+std::string render(const ResultTable& t, OutputFormat f) {
+  if (f == OutputFormat::json) return t.to_json().dump(2) + "\n";
+  if (f == OutputFormat::csv) {
+    CsvWriter w(t.columns);
+    for (const auto& r : t.rows) {
+      std::vector<std::string> cells;
+      for (const auto& c : r) cells.push_back(cell_text(c, false));
+      w.text_row(cells);
+    }
+    return w.str();
+  }
+  std::vector<std::size_t> width(t.columns.size());
+  std::vector<std::vector<std::string>> text;
+  for (std::size_t i = 0; i < t.columns.size(); ++i) width[i] = t.columns[i].size();
+  for (const auto& r : t.rows) {
+    std::vector<std::string> line;
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      line.push_back(cell_text(r[i], true));
+      width[i] = std::max(width[i], line.back().size());
+    }
+    text.push_back(std::move(line));
+  }
+  std::string out;
+  auto emit = [&](const std::vector<std::string>& cells) {
+    for (std::size_t i = 0; i < cells.size(); ++i)
+      out += (i ? "  " : "") + fmt::format("{:>{}}", cells[i], width[i]);
+    out += '\n';
+  };
+  emit(t.columns);
+  std::vector<std::string> rule;
+  for (auto w : width) rule.emplace_back(w, '-');
+  emit(rule);
+  for (const auto& l : text) emit(l);
+  return out;
+}
+
+}  // namespace propwave::io
+
+namespace propwave::io {
+std::string markdown(const ResultTable& t, int digits) {
+  std::string out = "|";
+  for (const auto& c : t.columns) out += " " + c + " |";
+  out += "\n|";
+  for (std::size_t i = 0; i < t.columns.size(); ++i) out += "---:|";
+  out += "\n";
+  for (const auto& r : t.rows) {
+    out += "|";
+    for (const auto& c : r) {
+      if (auto d = std::get_if<double>(&c)) out += " " + fmt::format("{:.{}g}", *d, digits) + " |";
+      else out += " " + std::get<std::string>(c) + " |";
+    }
+    out += "\n";
+  }
+  return out;
+}
+}  // namespace propwave::io

@@ -1,0 +1,25 @@
+#pragma once
+// Domain tables read from CSV (see docs/case-file.md for the columns).
+#include <filesystem>
+#include <memory>
+
+#include "propwave/propeller/open_water_curve.hpp"
+#include "propwave/resistance/resistance.hpp"
+#include "propwave/seakeeping/motion_rao.hpp"
+
+namespace propwave::io {
+
+// Columns J, KT and KQ or 10KQ (extra columns ignored).
+OpenWaterCurve read_open_water_csv(const std::filesystem::path& path);
+
+// The project's RAO CSV, in method.md's convention:
+//   lambda_L, heave_amp (z_a/zeta_a), heave_phase (lag, rad), pitch_amp (theta_a/(k zeta_a)),
+//   pitch_phase (lag, rad, pitch bow down). Extra columns (omega_e, sigma_aw, ...) ignored.
+MotionRaoTable read_motion_csv(const std::filesystem::path& path);
+std::string motion_csv(const std::vector<MotionRao>& rows, const std::vector<double>& omega_e,
+                       const std::string& comment);
+
+// Columns lambda_L, sigma_aw.
+SigmaAwTable read_sigma_aw_csv(const std::filesystem::path& path);
+
+}  // namespace propwave::io

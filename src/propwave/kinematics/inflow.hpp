@@ -1,0 +1,35 @@
+#pragma once
+// The stream the propeller sees, in the ship frame (method.md step 5): a uniform axial
+// stream -V_A x (water flows aft at the advance speed) and, optionally, the incident wave's
+// orbital velocity at the point (off by default, as in the source).
+#include <Eigen/Core>
+#include <optional>
+
+#include "propwave/waves/regular_wave.hpp"
+
+namespace propwave {
+
+class InflowField {
+ public:
+  virtual ~InflowField() = default;
+  // Velocity of the water (ship frame, m/s) at ship-frame position p and time t.
+  virtual Eigen::Vector3d velocity(const Eigen::Vector3d& p, double t) const = 0;
+};
+
+class StreamWithWaves final : public InflowField {
+ public:
+  StreamWithWaves(double advance_speed_mps, std::optional<RegularWave> orbital)
+      : V_A_(advance_speed_mps), wave_(std::move(orbital)) {}
+  Eigen::Vector3d velocity(const Eigen::Vector3d& p, double t) const override {
+    Eigen::Vector3d u(-V_A_, 0.0, 0.0);
+    if (wave_) u += orbital_velocity(*wave_, p.x(), p.z(), t);
+    return u;
+  }
+  double advance_speed() const { return V_A_; }
+
+ private:
+  double V_A_;
+  std::optional<RegularWave> wave_;
+};
+
+}  // namespace propwave

@@ -1,0 +1,79 @@
+#pragma once
+// The one interface every propeller model sits behind (method.md step 6). A solver gets the
+// propeller, its prescribed rigid-body motion, the inflow and a time grid, and returns the
+// force and moment history in the shaft frame. Solvers are chosen by name in the case file
+// (see make_solver).
+//
+// Output convention: force and moment on the propeller (blades + hub) from the water,
+// moment about the hub centre, both in the shaft frame (x forward along the shaft, y port
+// at zero pitch, z up). Thrust T = F_x. Torque Q is the torque the shaft must deliver:
+// Q = -s M_x with s = +1 for right-handed, so Q > 0 in normal operation.
+#include <Eigen/Core>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "propwave/core/settings.hpp"
+#include "propwave/environment/water.hpp"
+#include "propwave/kinematics/inflow.hpp"
+#include "propwave/kinematics/propeller_motion.hpp"
+#include "propwave/propeller/open_water_curve.hpp"
+
+namespace propwave {
+
+class PropellerGeometry;
+
+struct PropellerModel {
+  std::string name;
+  double diameter_m = 0;
+  int blades = 0;
+  double pitch_ratio = 0;  // P/D at 0.7 R, informative
+  RotationSense sense = RotationSense::right_handed;
+  OpenWaterCurve open_water;  // calm-water curve of the real propeller
+  std::shared_ptr<const PropellerGeometry> geometry;  // blade geometry, for blade solvers
+};
+
+struct TimeGrid {
+  double t_end_s = 0;
+  double dt_s = 0;
+  std::size_t steps() const;  // number of intervals; samples = steps() + 1
+};
+
+struct SolverRequest {
+  const PropellerModel& propeller;
+  const PropellerKinematics& kinematics;
+  const InflowField& inflow;
+  Water water;
+  double n_rps = 0;
+  double advance_speed_mps = 0;  // nominal V_A, for J
+  TimeGrid time;
+};
+
+struct ForceHistory {
+  std::vector<double> t;
+  std::vector<Eigen::Vector3d> force;   // shaft frame [N]
+  std::vector<Eigen::Vector3d> moment;  // shaft frame, about hub [N m]
+  std::vector<double> thrust() const;
+  std::vector<double> torque(RotationSense sense) const;
+};
+
+struct SolverResult {
+  ForceHistory history;
+  std::map<std::string, double> diagnostics;  // solver-specific numbers worth recording
+  std::vector<std::string> warnings;
+};
+
+class PropellerSolver {
+ public:
+  virtual ~PropellerSolver() = default;
+  virtual std::string name() const = 0;
+  virtual SolverResult run(const SolverRequest& request) const = 0;
+};
+
+// Known solver names, for --help and error messages.
+std::vector<std::string> solver_names();
+// Throws InputError naming settings.origin() for an unknown name or a bad setting.
+std::unique_ptr<PropellerSolver> make_solver(const std::string& name, const Settings& settings);
+
+}  // namespace propwave
