@@ -22,6 +22,7 @@ Action add_run(CLI::App& app) {
       "cases/<case>.json and report.md with figures/. Prints the summary.");
   struct Opts {
     std::string file, out = "out", format = "table";
+    std::vector<std::string> overrides;
     int jobs = 1;
     bool resume = false, no_figures = false, quiet = false;
   };
@@ -35,9 +36,10 @@ Action add_run(CLI::App& app) {
   cmd->add_flag("--no-figures", o->no_figures, "Skip the figures (report without pictures)");
   cmd->add_flag("--quiet,-q", o->quiet, "No progress output");
   add_format_option(*cmd, o->format);
+  add_set_option(*cmd, o->overrides);
   return [o] {
     const auto format = io::parse_output_format(o->format);
-    const StudyConfig cfg = io::read_case_file(o->file);
+    const StudyConfig cfg = io::read_case_file(o->file, o->overrides);
     const nlohmann::json inputs = io::resolved_inputs(cfg);
     RunOptions ro;
     ro.jobs = o->jobs == 0 ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency())) : o->jobs;
@@ -55,7 +57,14 @@ Action add_run(CLI::App& app) {
     else figs = make_figures(dir);
     io::write_file_atomic(dir / "report.md", io::report_markdown(cfg, res, figs.files, figs.note));
     if (!o->quiet && !figs.note.empty()) std::cerr << "propwave: " << figs.note << "\n";
-    std::cout << io::render(io::summary_table(res.cases), format);
+    const io::ResultTable summary = io::summary_table(res.cases);
+    if (format == io::OutputFormat::table)  // people get the columns that matter; files have all
+      std::cout << io::render(io::select(summary, {"case", "solver", "J", "n", "KT_mean", "KQ_mean",
+                                                   "eta_mean", "KT_change_pct", "KT_amp_enc",
+                                                   "KQ_amp_enc", "KT_amp_blade", "wall_s"}),
+                              format);
+    else
+      std::cout << io::render(summary, format);
     if (!o->quiet)
       std::cerr << "propwave: " << res.cases.size() << " cases (" << res.skipped
                 << " kept from an earlier run); results in " << dir.string() << "\n";

@@ -18,12 +18,14 @@ Action add_selfprop(CLI::App& app) {
       "n [rev/s], KT, KQ, Q [N m].");
   struct Opts {
     std::string file, format = "table";
+    std::vector<std::string> overrides;
   };
   auto o = std::make_shared<Opts>();
   cmd->add_option("case", o->file, "Study case file (TOML)")->required();
   add_format_option(*cmd, o->format);
+  add_set_option(*cmd, o->overrides);
   return [o] {
-    const StudyConfig cfg = io::read_case_file(o->file);
+    const StudyConfig cfg = io::read_case_file(o->file, o->overrides);
     const auto waves = evaluate_wave_cases(cfg);
     std::cout << io::render(io::selfprop_table(waves), io::parse_output_format(o->format));
     return 0;

@@ -17,5 +17,7 @@ Action add_verify(CLI::App& app);
 
 // Shared option: --format table|csv|json.
 void add_format_option(CLI::App& cmd, std::string& format);
+// Shared option: --set key.path=VALUE (repeatable), overriding the case file.
+void add_set_option(CLI::App& cmd, std::vector<std::string>& overrides);
 
 }  // namespace propwave::app

@@ -125,8 +125,9 @@ void check_increasing(TomlSection& s, const std::string& key, const std::vector<
 
 }  // namespace
 
-StudyConfig read_case_file(const std::filesystem::path& path) {
-  TomlSection root = open_toml(path);
+StudyConfig read_case_file(const std::filesystem::path& path,
+                           const std::vector<std::string>& overrides) {
+  TomlSection root = open_toml(path, overrides);
   StudyConfig cfg;
   cfg.case_file = path;
   if (auto st = root.opt_table("study")) {
@@ -177,6 +178,11 @@ StudyConfig read_case_file(const std::filesystem::path& path) {
     t->finish();
   }
   root.finish();
+  // Every wave length must lie inside the tables that describe it: fail now, naming the table.
+  for (double lol : cfg.lambda_over_L) {
+    (void)cfg.motions->at(lol);
+    (void)cfg.added_resistance->sigma_aw(lol);
+  }
   return cfg;
 }
 

@@ -9,7 +9,9 @@
 namespace propwave::io {
 
 // Reads and checks the whole file; every table it names is read too. Throws InputError.
-StudyConfig read_case_file(const std::filesystem::path& path);
+// overrides: "key.path=VALUE" settings applied on top of the file (the --set option).
+StudyConfig read_case_file(const std::filesystem::path& path,
+                           const std::vector<std::string>& overrides = {});
 
 // Everything the results depend on, including the contents of the tables, as JSON: written
 // into summary.json and hashed into the resume fingerprint.

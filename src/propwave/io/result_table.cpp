@@ -39,6 +39,23 @@ nlohmann::json ResultTable::to_json() const {
   return arr;
 }
 
+ResultTable select(const ResultTable& t, const std::vector<std::string>& columns) {
+  std::vector<std::size_t> idx;
+  for (const auto& c : columns) {
+    auto it = std::find(t.columns.begin(), t.columns.end(), c);
+    if (it == t.columns.end()) throw Error("select: no column " + c);
+    idx.push_back(static_cast<std::size_t>(it - t.columns.begin()));
+  }
+  ResultTable out;
+  out.columns = columns;
+  for (const auto& r : t.rows) {
+    std::vector<Cell> row;
+    for (auto i : idx) row.push_back(r[i]);
+    out.add(std::move(row));
+  }
+  return out;
+}
+
 namespace {
 std::string cell_text(const Cell& c, bool pretty) {
   if (auto d = std::get_if<double>(&c)) return pretty ? fmt::format("{:.6g}", *d) : format_number(*d);

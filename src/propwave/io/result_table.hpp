@@ -23,6 +23,9 @@ struct ResultTable {
 
 std::string render(const ResultTable& t, OutputFormat f);
 
+// The named columns of t, in the given order (Error for an unknown name).
+ResultTable select(const ResultTable& t, const std::vector<std::string>& columns);
+
 }  // namespace propwave::io
 
 namespace propwave::io {

@@ -249,12 +249,43 @@ void TomlSection::finish() const {
   }
 }
 
-TomlSection open_toml(const std::filesystem::path& path) {
+namespace {
+void apply_override(toml::table& root, const std::string& text) {
+  const auto eq = text.find('=');
+  const std::string expected = "KEY.PATH=VALUE, e.g. motions.pivot=cg";
+  if (eq == std::string::npos || eq == 0) throw InputError("command line", "--set", text, expected);
+  const std::string path = text.substr(0, eq), value = text.substr(eq + 1);
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + value);
+  } catch (const toml::parse_error&) {
+    parsed = toml::table{{"v", value}};  // a bare word: a string
+  }
+  toml::table* t = &root;
+  std::size_t start = 0;
+  for (auto dot = path.find('.'); dot != std::string::npos; dot = path.find('.', start)) {
+    const std::string part = path.substr(start, dot - start);
+    toml::node* n = t->get(part);
+    if (!n) {
+      t->insert(part, toml::table{});
+      n = t->get(part);
+    }
+    if (!n->is_table()) throw InputError("command line", "--set " + path, value, "a key inside a table");
+    t = n->as_table();
+    start = dot + 1;
+  }
+  t->insert_or_assign(path.substr(start), *parsed.get("v"));
+}
+}  // namespace
+
+TomlSection open_toml(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
   if (!std::filesystem::exists(path))
     throw InputError(path.string(), "", "", "an existing case file");
   std::shared_ptr<const toml::table> root;
   try {
-    root = std::make_shared<const toml::table>(toml::parse_file(path.string()));
+    toml::table t = toml::parse_file(path.string());
+    for (const auto& o : overrides) apply_override(t, o);
+    root = std::make_shared<const toml::table>(std::move(t));
   } catch (const toml::parse_error& e) {
     throw InputError(path.string(),
                      "line " + std::to_string(e.source().begin.line) + ", column " +

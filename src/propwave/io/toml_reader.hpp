@@ -71,7 +71,10 @@ class TomlSection {
 };
 
 // Parses the file; InputError with the parser's line and column on a syntax error.
-TomlSection open_toml(const std::filesystem::path& path);
+// Each override "a.b.c=VALUE" (VALUE in TOML syntax; a bare word is taken as a string) sets or
+// replaces key c of table [a.b] before the file is read, as if it had been written there.
+TomlSection open_toml(const std::filesystem::path& path,
+                      const std::vector<std::string>& overrides = {});
 
 std::string node_text(const toml::node& n);
 

@@ -1,0 +1,131 @@
+// The command-line program: help, outputs, exit codes, bad input.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "test_support.hpp"
+
+using namespace propwave::test;
+
+TEST(Cli, EveryCommandHasHelp) {
+  TempDir d;
+  for (const std::string cmd : {"", "selfprop", "run", "verify"}) {
+    const auto r = run_cli(cmd + " --help", d);
+    EXPECT_EQ(r.rc, 0) << cmd;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << cmd << ": " << r.out;
+  }
+}
+
+TEST(Cli, SelfpropCsvHasTheDocumentedColumns) {
+  TempDir d;
+  const auto r = run_cli("selfprop '" + paper_case().string() + "' --format csv", d);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const std::string header = r.out.substr(0, r.out.find('\n'));
+  for (const std::string col : {"lambda_L", "H_lambda", "omega_e", "zeta_a", "R_calm", "R_added",
+                                "R_total", "T_req", "J", "n"})
+    EXPECT_NE(header.find(col), std::string::npos) << col;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 10);  // header + 9 wave cases
+}
+
+TEST(Cli, SelfpropJsonIsAnArrayOfObjects) {
+  TempDir d;
+  const auto r = run_cli("selfprop '" + paper_case().string() + "' --format json", d);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j.size(), 9u);
+  EXPECT_GT(j[0]["n"].get<double>(), 5.0);
+}
+
+TEST(Cli, RunWritesEveryOutputAndResumes) {
+  TempDir d;
+  auto file = copy_example(d);
+  write_file(file, replace_once(read_file(file), "lambda_over_L = [1.00, 1.15, 1.30]", "lambda_over_L = [1.15]"));
+  const auto out = d / "out";
+  const auto r = run_cli("run '" + file.string() + "' --out '" + out.string() + "' --jobs 2 --no-figures --format csv", d);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  for (const std::string f : {"summary.csv", "summary.json", "selfprop.csv", "openwater.csv", "report.md",
+                              "timeseries/lam1.150_H1-60_heave_pitch.csv", "cases/lam1.150_H1-60_none.json"})
+    EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
+  const std::string summary = read_file(out / "summary.csv");
+  for (const std::string col : {"case", "lambda_L", "H_lambda", "motion", "solver", "J", "n", "KT_mean",
+                                "KQ_mean", "eta_mean", "KT_amp_enc", "KQ_amp_enc", "wall_s"})
+    EXPECT_NE(summary.substr(0, summary.find('\n')).find(col), std::string::npos) << col;
+  const std::string ts = read_file(out / "timeseries/lam1.150_H1-60_pitch.csv");
+  EXPECT_NE(ts.find("t,zeta,z,theta,z_hub,T,Q,KT,KQ"), std::string::npos);
+  const auto j = nlohmann::json::parse(read_file(out / "summary.json"));
+  EXPECT_TRUE(j.contains("inputs"));
+  EXPECT_TRUE(j.contains("versions"));
+  const auto again = run_cli("run '" + file.string() + "' --out '" + out.string() + "' --resume --no-figures", d);
+  ASSERT_EQ(again.rc, 0) << again.err;
+  EXPECT_NE(again.err.find("12 kept from an earlier run"), std::string::npos) << again.err;
+}
+
+namespace {
+void expect_exit_2(const std::string& args, const std::vector<std::string>& fragments, const TempDir& d) {
+  const auto r = run_cli(args, d);
+  EXPECT_EQ(r.rc, 2) << r.err;
+  for (const auto& f : fragments) EXPECT_NE(r.err.find(f), std::string::npos) << "'" << f << "' not in: " << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+}  // namespace
+
+TEST(CliBadInput, MissingKey) {
+  TempDir d;
+  auto file = copy_example(d);
+  write_file(file, replace_once(read_file(file), "thrust_deduction = 0.1599", ""));
+  expect_exit_2("selfprop '" + file.string() + "'", {"paper.toml", "interaction.thrust_deduction"}, d);
+}
+
+TEST(CliBadInput, NegativeDiameter) {
+  TempDir d;
+  auto file = copy_example(d);
+  write_file(file, replace_once(read_file(file), "diameter_m = 0.250", "diameter_m = -0.250"));
+  expect_exit_2("selfprop '" + file.string() + "'", {"paper.toml", "propeller.diameter_m", "-0.25"}, d);
+}
+
+TEST(CliBadInput, NonMonotonicOpenWaterTable) {
+  TempDir d;
+  auto file = copy_example(d);
+  const auto ow = d / "kp505_openwater.csv";
+  write_file(ow, replace_once(read_file(ow), "0.60,0.21922", "0.55,0.21922"));
+  expect_exit_2("selfprop '" + file.string() + "'", {"kp505_openwater.csv", "line 16", "0.55", "increasing"}, d);
+}
+
+TEST(CliBadInput, LambdaOutsideMotionTable) {
+  TempDir d;
+  auto file = copy_example(d);
+  write_file(file, replace_once(read_file(file), "[1.00, 1.15, 1.30]", "[1.00, 1.15, 1.45]"));
+  expect_exit_2("run '" + file.string() + "' --out '" + (d / "o").string() + "'",
+                {"motions_source_aqwa.csv", "1.45", "range"}, d);
+}
+
+TEST(CliBadInput, UnknownSolver) {
+  TempDir d;
+  auto file = copy_example(d);
+  write_file(file, replace_once(read_file(file), "name = \"quasi-steady\"", "name = \"rans-please\""));
+  expect_exit_2("run '" + file.string() + "'", {"paper.toml", "solver.name", "rans-please"}, d);
+}
+
+TEST(CliBadInput, MalformedCsvLine) {
+  TempDir d;
+  auto file = copy_example(d);
+  const auto m = d / "motions_source_aqwa.csv";
+  write_file(m, replace_once(read_file(m), "1.15,0.996,0.3397,0.844,2.6240", "1.15,0.996,0.3397,zero,2.6240"));
+  expect_exit_2("selfprop '" + file.string() + "'", {"motions_source_aqwa.csv", "line 8", "pitch_amp", "zero"}, d);
+}
+
+TEST(CliBadInput, MissingCaseFileAndBadFormat) {
+  TempDir d;
+  expect_exit_2("selfprop '" + (d / "nope.toml").string() + "'", {"nope.toml"}, d);
+  expect_exit_2("selfprop '" + paper_case().string() + "' --format xml", {"format"}, d);
+}
+
+TEST(Cli, VerifyPrintsTheHandWorkedExample) {
+  TempDir d;
+  const auto r = run_cli("verify 0.2 0.21 0.214 --ratio 2 --order 2 --format json", d);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j[0]["R"].get<double>(), 0.4, 1e-12);
+  EXPECT_NEAR(j[0]["U"].get<double>(), 2.0 * 0.004 / 1.5, 1e-12);
+  EXPECT_EQ(j[0]["convergence"], "monotonic");
+}

@@ -1,0 +1,82 @@
+// Core numerics: interpolation, root finding, settings.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "propwave/core/error.hpp"
+#include "propwave/core/interp.hpp"
+#include "propwave/core/roots.hpp"
+#include "propwave/core/settings.hpp"
+
+using namespace propwave;
+
+TEST(Interpolant1D, LinearIsExactOnALine) {
+  const Interpolant1D f({0.0, 1.0, 3.0}, {1.0, 3.0, 7.0}, InterpMethod::linear);
+  EXPECT_DOUBLE_EQ(f(0.5), 2.0);
+  EXPECT_DOUBLE_EQ(f(2.0), 5.0);
+  EXPECT_DOUBLE_EQ(f(4.0), 9.0);  // linear extrapolation from the end slope
+  EXPECT_DOUBLE_EQ(f.derivative(2.0), 2.0);
+}
+
+TEST(Interpolant1D, PchipPassesThroughDataAndStaysMonotone) {
+  const std::vector<double> x{0, 1, 2, 3, 4}, y{0, 0.1, 0.9, 1.0, 1.0};
+  const Interpolant1D f(x, y, InterpMethod::pchip);
+  for (std::size_t i = 0; i < x.size(); ++i) EXPECT_NEAR(f(x[i]), y[i], 1e-14);
+  double prev = f(0.0);
+  for (double s = 0.01; s <= 4.0; s += 0.01) {
+    const double v = f(s);
+    EXPECT_GE(v, prev - 1e-14) << "at x = " << s;  // no overshoot for monotone data
+    EXPECT_LE(v, 1.0 + 1e-14);
+    prev = v;
+  }
+}
+
+TEST(Interpolant1D, PchipDerivativeMatchesFiniteDifference) {
+  const Interpolant1D f({0.1, 0.3, 0.5, 0.7, 0.9}, {0.44, 0.36, 0.27, 0.17, 0.06});
+  for (double x : {0.2, 0.45, 0.66, 0.85}) {
+    const double h = 1e-6;
+    EXPECT_NEAR(f.derivative(x), (f(x + h) - f(x - h)) / (2 * h), 1e-6);
+  }
+}
+
+TEST(Interpolant1D, RejectsUnsortedAbscissae) {
+  EXPECT_THROW(Interpolant1D({0.0, 2.0, 1.0}, {0.0, 1.0, 2.0}), Error);
+  EXPECT_THROW(Interpolant1D({0.0}, {0.0}), Error);
+}
+
+TEST(BrentRoot, FindsCubicRootToTolerance) {
+  auto f = [](double x) { return x * x * x - 2.0 * x - 5.0; };  // Wallis' cubic
+  const RootResult r = brent_root(f, 2.0, 3.0, 1e-14);
+  EXPECT_NEAR(r.x, 2.0945514815423265, 1e-12);
+  EXPECT_LT(r.iterations, 20);
+}
+
+TEST(BrentRoot, RefusesABracketWithoutSignChange) {
+  EXPECT_THROW(brent_root([](double x) { return x * x + 1.0; }, -1.0, 1.0), NumericalError);
+}
+
+TEST(Settings, RejectsKeysNoModelRead) {
+  Settings s("case.toml [solver.settings]");
+  s.set("panels", 10LL, 12);
+  s.set("pannels", 12LL, 13);
+  EXPECT_EQ(s.get_int("panels", 0), 10);
+  try {
+    s.finish();
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("pannels"), std::string::npos) << m;
+    EXPECT_NE(m.find("line 13"), std::string::npos) << m;
+  }
+}
+
+TEST(Settings, RangeCheckNamesKeyAndValue) {
+  Settings s("x.toml");
+  s.set("dt", -1.0);
+  try {
+    (void)s.get_double_in("dt", 1.0, 0.0, 10.0);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'dt' = -1"), std::string::npos) << e.what();
+  }
+}

@@ -1,0 +1,86 @@
+#pragma once
+// Helpers shared by the tests: where the reference data and examples are, temporary folders,
+// and running the command-line program.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+
+#include <sys/wait.h>
+
+namespace propwave::test {
+
+inline std::filesystem::path shared_dir() { return PROPWAVE_SHARED_DIR; }
+inline std::filesystem::path source_dir() { return PROPWAVE_SOURCE_DIR; }
+inline std::filesystem::path example_dir() { return source_dir() / "examples/kcs_kp505"; }
+inline std::filesystem::path paper_case() { return example_dir() / "paper.toml"; }
+
+class TempDir {
+ public:
+  TempDir() {
+    std::random_device rd;
+    path_ = std::filesystem::temp_directory_path() / ("propwave_test_" + std::to_string(rd()));
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path operator/(const std::string& s) const { return path_ / s; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+inline std::string read_file(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+inline void write_file(const std::filesystem::path& p, const std::string& text) {
+  std::ofstream(p) << text;
+}
+
+// Replaces the first occurrence of 'from' (which must exist) in the text.
+inline std::string replace_once(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << "test setup: '" << from << "' not found";
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+// A copy of the reference case in a temporary folder, with its tables, ready to be edited.
+inline std::filesystem::path copy_example(const TempDir& dir) {
+  for (const auto& e : std::filesystem::directory_iterator(example_dir()))
+    std::filesystem::copy_file(e.path(), dir / e.path().filename().string(),
+                               std::filesystem::copy_options::overwrite_existing);
+  return dir / "paper.toml";
+}
+
+struct CliResult {
+  int rc = -1;
+  std::string out, err;
+};
+
+inline CliResult run_cli(const std::string& args, const TempDir& scratch) {
+  const auto out = scratch / "stdout.txt", err = scratch / "stderr.txt";
+  const std::string cmd = std::string(PROPWAVE_BINARY) + " " + args + " > '" + out.string() +
+                          "' 2> '" + err.string() + "'";
+  const int status = std::system(cmd.c_str());
+  CliResult r;
+  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = read_file(out);
+  r.err = read_file(err);
+  return r;
+}
+
+}  // namespace propwave::test
