@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   reg(propwave::app::add_selfprop);
   reg(propwave::app::add_run);
   reg(propwave::app::add_verify);
+  reg(propwave::app::add_hydrostatics);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
