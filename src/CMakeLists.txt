@@ -17,3 +17,6 @@ target_link_libraries(propwave_lib
          Threads::Threads
   PRIVATE propwave_warnings)
 set_target_properties(propwave_lib PROPERTIES OUTPUT_NAME propwave)
+# Complex arithmetic in the seakeeping kernels without the inf/NaN recovery of __muldc3 and
+# __divdc3 (several times faster; no infinite or NaN complex values occur there).
+target_compile_options(propwave_lib PRIVATE -fcx-limited-range)

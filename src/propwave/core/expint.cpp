@@ -10,30 +10,49 @@ namespace propwave {
 namespace {
 constexpr double euler_gamma = 0.57721566490153286061;
 
-std::complex<double> series(std::complex<double> z) {
-  // E1(z) = -gamma - ln z - sum_{n>=1} (-z)^n / (n n!)
-  std::complex<double> term = 1.0, sum = 0.0;
-  for (int n = 1; n < 400; ++n) {
-    term *= -z / static_cast<double>(n);
-    const std::complex<double> add = term / static_cast<double>(n);
-    sum += add;
-    if (std::abs(add) < 1e-17 * std::abs(sum)) break;
-  }
-  return -euler_gamma - std::log(z) - sum;
+// Plain real arithmetic: std::complex operators call the NaN-careful __muldc3/__divdc3,
+// which dominate the run time of the Green function otherwise.
+struct C {
+  double re, im;
+};
+inline C mul(C a, C b) { return {a.re * b.re - a.im * b.im, a.re * b.im + a.im * b.re}; }
+inline C inv(C a) {
+  const double d = 1.0 / (a.re * a.re + a.im * a.im);
+  return {a.re * d, -a.im * d};
 }
 
-std::complex<double> continued_fraction(std::complex<double> z) {
+std::complex<double> series(std::complex<double> zc) {
+  // E1(z) = -gamma - ln z - sum_{n>=1} (-z)^n / (n n!)
+  const C mz{-zc.real(), -zc.imag()};
+  C term{1.0, 0.0}, sum{0.0, 0.0};
+  for (int n = 1; n < 400; ++n) {
+    const double inv_n = 1.0 / n;
+    term = mul(term, mz);
+    term.re *= inv_n;
+    term.im *= inv_n;
+    const C add{term.re * inv_n, term.im * inv_n};
+    sum.re += add.re;
+    sum.im += add.im;
+    if (add.re * add.re + add.im * add.im < 1e-34 * (sum.re * sum.re + sum.im * sum.im) && n > 2) break;
+  }
+  const std::complex<double> lg = std::log(zc);
+  return {-euler_gamma - lg.real() - sum.re, -lg.imag() - sum.im};
+}
+
+std::complex<double> continued_fraction(std::complex<double> zc) {
   // E1(z) = e^{-z} / (z + 1 - 1^2/(z + 3 - 2^2/(z + 5 - ...))), modified Lentz.
   const double tiny = 1e-300;
-  std::complex<double> b = z + 1.0, c = 1.0 / tiny, d = 1.0 / b, h = d;
+  C b{zc.real() + 1.0, zc.imag()}, c{1.0 / tiny, 0.0}, d = inv(b), h = d;
   for (int i = 1; i < 5000; ++i) {
     const double a = -static_cast<double>(i) * static_cast<double>(i);
-    b += 2.0;
-    d = 1.0 / (a * d + b);
-    c = b + a / c;
-    const std::complex<double> del = c * d;
-    h *= del;
-    if (std::abs(del - 1.0) < 1e-15) return h * std::exp(-z);
+    b.re += 2.0;
+    d = inv(C{a * d.re + b.re, a * d.im + b.im});
+    const C ac = inv(c);
+    c = C{b.re + a * ac.re, b.im + a * ac.im};
+    const C del = mul(c, d);
+    h = mul(h, del);
+    const double dr = del.re - 1.0;
+    if (dr * dr + del.im * del.im < 1e-30) return std::complex<double>(h.re, h.im) * std::exp(-zc);
   }
   throw NumericalError("expint_e1: continued fraction did not converge");
 }

@@ -43,31 +43,48 @@ Panel make_panel(cd a, cd b) {
 }
 
 // Velocity (complex W = u - i v, real and time-imaginary parts) and potential at z induced by
-// a unit source density on panel p, from the analytic segment integrals.
+// a unit source density on a straight panel, from the analytic segment integrals. The
+// expensive per-node parts (the wave function H, which needs E1) are evaluated once per node
+// and shared by the two panels that meet there.
+struct NodeTerms {
+  cd w, Lw;      // z - node and its principal log
+  cd s, Ls;      // z - conj(node), log (Im s > 0: principal is continuous)
+  cd H, E;       // wave function H(s) and e^{iKs}
+};
+
+NodeTerms node_terms(cd z, cd node, double K) {
+  NodeTerms t;
+  t.w = z - node;
+  t.Lw = std::log(t.w);
+  t.s = z - std::conj(node);
+  t.Ls = std::log(t.s);
+  if (std::isfinite(K)) {
+    t.H = wave_H(t.s, K);
+    t.E = std::exp(I * K * t.s);
+  }
+  return t;
+}
+
 struct Influence {
   cd W_re, W_im;
   double phi_re, phi_im;
 };
 
-Influence influence(cd z, const Panel& p, double K) {
-  const cd wa = z - p.a, wb = z - p.b;
-  const cd sa = z - std::conj(p.a), sb = z - std::conj(p.b);
-  const cd Lwa = std::log(wa), Lwb = Lwa + std::log(wb / wa);  // continuous along the panel
-  const cd Lsa = std::log(sa), Lsb = Lsa + std::log(sb / sa);
+Influence influence(const Panel& p, const NodeTerms& A, const NodeTerms& B, double K) {
+  const cd Lwb = A.Lw + std::log(B.w / A.w);  // continuous along the panel
   const cd ce = std::conj(p.e);
   Influence f;
   // Rankine part ln(w) - ln(s): phi = 0 on the free surface (the K -> infinity limit).
-  f.W_re = -ce * (Lwb - Lwa) + p.e * (Lsb - Lsa);
-  cd pot = -ce * ((wb * Lwb - wb) - (wa * Lwa - wa)) + p.e * ((sb * Lsb - sb) - (sa * Lsa - sa));
+  f.W_re = -ce * (Lwb - A.Lw) + p.e * (B.Ls - A.Ls);
+  cd pot = -ce * ((B.w * Lwb - B.w) - (A.w * A.Lw - A.w)) +
+           p.e * ((B.s * B.Ls - B.s) - (A.s * A.Ls - A.s));
   f.W_im = 0.0;
   f.phi_im = 0.0;
   if (std::isfinite(K)) {
-    const cd Ha = wave_H(sa, K), Hb = wave_H(sb, K);
-    f.W_re += 2.0 * p.e * (Hb - Ha);
-    pot += 2.0 * p.e * ((Hb + Lsb) - (Ha + Lsa)) / (I * K);
-    const cd ea = std::exp(I * K * sa), eb = std::exp(I * K * sb);
-    f.W_im = -two_pi * p.e * (eb - ea);
-    f.phi_im = (-p.e * two_pi * (eb - ea) / (I * K)).real();
+    f.W_re += 2.0 * p.e * (B.H - A.H);
+    pot += 2.0 * p.e * ((B.H + B.Ls) - (A.H + A.Ls)) / (I * K);
+    f.W_im = -two_pi * p.e * (B.E - A.E);
+    f.phi_im = (-p.e * two_pi * (B.E - A.E) / (I * K)).real();
   }
   f.phi_re = pot.real();
   return f;
@@ -118,23 +135,58 @@ HeaveRadiation finish(double omega, double rho, const std::vector<cd>& mids,
 
 HeaveRadiation frank_heave(const HalfContour& contour, double omega, double g, double rho,
                            int panels) {
+  return frank_heave(std::vector<HalfContour>{contour}, omega, g, rho, panels);
+}
+
+HeaveRadiation frank_heave(const std::vector<HalfContour>& lobes, double omega, double g,
+                           double rho, int panels) {
   if (panels < 4) throw InputError("frank_heave", "panels", std::to_string(panels), "at least 4");
+  if (lobes.empty()) throw NumericalError("frank_heave: a section without lobes");
   const double K = std::isfinite(omega) ? omega * omega / g : infinite_frequency;
-  const std::vector<cd> nodes = panel_nodes(contour, panels);
-  std::vector<Panel> right, mirror;
-  for (int j = 0; j < panels; ++j) {
-    right.push_back(make_panel(nodes[j], nodes[j + 1]));
-    mirror.push_back(make_panel(-std::conj(nodes[j + 1]), -std::conj(nodes[j])));
+  std::vector<double> lengths;
+  double total = 0;
+  for (const auto& l : lobes) {
+    double len = 0;
+    for (std::size_t i = 1; i < l.points.size(); ++i) len += (l.points[i] - l.points[i - 1]).norm();
+    lengths.push_back(len);
+    total += len;
   }
-  const auto n = static_cast<Eigen::Index>(panels);
+  // Nodes of every lobe, right half and mirror image (x -> -x), and the panels between them.
+  std::vector<std::vector<cd>> rnodes, mnodes;
+  std::vector<Panel> right;
+  std::vector<std::pair<std::size_t, std::size_t>> where;  // lobe, index of the panel's first node
+  for (std::size_t k = 0; k < lobes.size(); ++k) {
+    const int n = std::max(4, static_cast<int>(std::lround(panels * lengths[k] / total)));
+    rnodes.push_back(panel_nodes(lobes[k], n));
+    mnodes.emplace_back();
+    for (const cd& q : rnodes.back()) mnodes.back().push_back(-std::conj(q));
+    for (int j = 0; j < n; ++j) {
+      const cd a = rnodes[k][static_cast<std::size_t>(j)], b = rnodes[k][static_cast<std::size_t>(j) + 1];
+      if (!(std::abs(b - a) > 0)) continue;
+      right.push_back(make_panel(a, b));
+      where.emplace_back(k, static_cast<std::size_t>(j));
+    }
+  }
+  const auto n = static_cast<Eigen::Index>(right.size());
   Eigen::MatrixXcd A(n, n), P(n, n);
   Eigen::VectorXcd rhs(n);
+  std::vector<std::vector<NodeTerms>> rt(lobes.size()), mt(lobes.size());
   for (Eigen::Index i = 0; i < n; ++i) {
     const Panel& pi_ = right[static_cast<std::size_t>(i)];
     const cd z = pi_.mid + 1e-9 * pi_.len * pi_.n;  // the fluid-side limit of the sheet
+    for (std::size_t k = 0; k < lobes.size(); ++k) {
+      rt[k].clear();
+      mt[k].clear();
+      for (const cd& q : rnodes[k]) rt[k].push_back(node_terms(z, q, K));
+      for (const cd& q : mnodes[k]) mt[k].push_back(node_terms(z, q, K));
+    }
     for (Eigen::Index j = 0; j < n; ++j) {
-      const Influence f1 = influence(z, right[static_cast<std::size_t>(j)], K);
-      const Influence f2 = influence(z, mirror[static_cast<std::size_t>(j)], K);
+      const auto [k, q] = where[static_cast<std::size_t>(j)];
+      const Panel& pr = right[static_cast<std::size_t>(j)];
+      // The mirror panel runs from the image of the right panel's end to that of its start.
+      const Panel pm = make_panel(mnodes[k][q + 1], mnodes[k][q]);
+      const Influence f1 = influence(pr, rt[k][q], rt[k][q + 1], K);
+      const Influence f2 = influence(pm, mt[k][q + 1], mt[k][q], K);
       const cd Wr = f1.W_re + f2.W_re, Wi = f1.W_im + f2.W_im;
       // normal velocity u n_x + v n_y = Re(W n) for W = u - i v
       A(i, j) = cd((Wr * pi_.n).real(), (Wi * pi_.n).real());

@@ -51,6 +51,10 @@ inline constexpr double infinite_frequency = std::numeric_limits<double>::infini
 // free surface).
 HeaveRadiation frank_heave(const HalfContour& contour, double omega, double g, double rho,
                            int panels = 16);
+// A section of several lobes (a hull with a bulb or a rudder below it): the panels are shared
+// out by lobe length, at least four per lobe; all lobes interact.
+HeaveRadiation frank_heave(const std::vector<HalfContour>& lobes, double omega, double g,
+                           double rho, int panels = 16);
 
 // The section's Lewis form from its waterline half-beam b, draft d and area A.
 struct LewisForm {

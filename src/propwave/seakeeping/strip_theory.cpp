@@ -1,0 +1,174 @@
+#include "propwave/seakeeping/strip_theory.hpp"
+
+#include <Eigen/Dense>
+#include <cmath>
+
+#include "propwave/core/constants.hpp"
+#include "propwave/core/error.hpp"
+
+namespace propwave {
+namespace {
+using cd = std::complex<double>;
+constexpr cd I{0.0, 1.0};
+
+template <class F>
+double trapz(const std::vector<double>& x, F f) {
+  double s = 0;
+  for (std::size_t i = 1; i < x.size(); ++i) s += 0.5 * (f(i) + f(i - 1)) * (x[i] - x[i - 1]);
+  return s;
+}
+template <class F>
+cd trapz_c(const std::vector<double>& x, F f) {
+  cd s = 0;
+  for (std::size_t i = 1; i < x.size(); ++i) s += 0.5 * (f(i) + f(i - 1)) * (x[i] - x[i - 1]);
+  return s;
+}
+
+MotionRao to_rao(double lol, cd heave, cd pitch, double k) {
+  // x = |X| cos(w t + arg X) = |X| sin(w t - phi) with phi = -(arg X + pi/2).
+  MotionRao r;
+  r.lambda_over_L = lol;
+  r.heave_amp = std::abs(heave);
+  r.heave_phase = wrap_phase(-(std::arg(heave) + 0.5 * pi));
+  r.pitch_amp = std::abs(pitch) / k;
+  r.pitch_phase = wrap_phase(-(std::arg(pitch) + 0.5 * pi));
+  return r;
+}
+}  // namespace
+
+StripModel make_strip_model(const Hull& hull, const StripShip& ship) {
+  if (!(ship.draft_m > 0) || !(ship.lpp_m > 0) || !(ship.kyy_m > 0))
+    throw InputError("strip theory", "lpp, draft, kyy", "", "positive values");
+  StripModel m;
+  m.lpp_m = ship.lpp_m;
+  m.kyy_m = ship.kyy_m;
+  const double x_cg_from_ap = 0.5 * hull.lpp_m + ship.lcg_from_midship_m;
+  double moment_zb = 0, volume = 0;
+  std::vector<double> xs, areas;
+  for (const auto& st : hull.stations) {
+    const double zwl = draft_at(hull, st.x_m, ship.draft_m, ship.trim_m);
+    SubmergedSection s = submerged_section(st, zwl);
+    xs.push_back(st.x_m);
+    areas.push_back(s.area_m2);
+    m.beam_m = std::max(m.beam_m, 2.0 * s.half_beam_wl_m);
+    m.x.push_back(st.x_m - x_cg_from_ap);
+    m.sections.push_back(std::move(s));
+  }
+  for (std::size_t i = 1; i < xs.size(); ++i) {
+    const double dx = xs[i] - xs[i - 1];
+    volume += 0.5 * (areas[i] + areas[i - 1]) * dx;
+    moment_zb += 0.5 * (areas[i] * m.sections[i].centroid_z_m + areas[i - 1] * m.sections[i - 1].centroid_z_m) * dx;
+  }
+  if (!(volume > 0)) throw InputError(hull.source, "draft", std::to_string(ship.draft_m), "a draft at which the hull displaces water");
+  m.volume_m3 = ship.displacement_m3 > 0 ? ship.displacement_m3 : volume;
+  m.zg_minus_zb_m = ship.vcg_m - moment_zb / volume;
+  // Transom: the aftmost station that carries area.
+  for (std::size_t i = 0; i < m.sections.size(); ++i) {
+    if (m.sections[i].area_m2 <= 0) continue;
+    const double mid = *std::max_element(areas.begin(), areas.end());
+    if (m.sections[i].area_m2 > 0.02 * mid)
+      m.notes.push_back("the aftmost immersed station carries " +
+                        std::to_string(100.0 * m.sections[i].area_m2 / mid) +
+                        " % of the largest section area; STF transom terms are not included");
+    break;
+  }
+  return m;
+}
+
+HeadSeaResponse head_sea_response(const StripModel& m, const StripOptions& opt, double lol,
+                                  double U, const Water& water) {
+  const double g = water.gravity_mps2, rho = water.density_kgpm3;
+  HeadSeaResponse r;
+  r.lambda_over_L = lol;
+  const double lambda = lol * m.lpp_m;
+  const double k = two_pi / lambda, w0 = std::sqrt(g * k), w = w0 + k * U;
+  r.wave_number = k;
+  r.omega0 = w0;
+  r.omega_e = w;
+  const std::size_t n = m.sections.size();
+  std::vector<double> a(n, 0.0), b(n, 0.0), bwl(n, 0.0);
+  std::vector<cd> Ifk(n, 0.0), Id(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const SubmergedSection& s = m.sections[i];
+    bwl[i] = 2.0 * s.half_beam_wl_m;
+    if (s.area_m2 <= 1e-9 * m.lpp_m * m.lpp_m || s.lobes.empty()) continue;
+    bool lewis = opt.method == SectionMethod::lewis && s.pierces_waterline();
+    if (!lewis && s.pierces_waterline() && opt.irregular_guard > 0) {
+      const double wirr = first_irregular_frequency(bwl[i], s.depth_m, g);
+      lewis = w > opt.irregular_guard * wirr;
+    }
+    HeaveRadiation h = lewis ? lewis_heave(lewis_form(s.half_beam_wl_m, s.depth_m, s.area_m2), w, g, rho, opt.multipoles)
+                             : frank_heave(s.lobes, w, g, rho, opt.panels);
+    if (lewis) r.sections_lewis += 1;
+    a[i] = h.added_mass;
+    b[i] = h.damping;
+    for (std::size_t p = 0; p < h.midpoints.size(); ++p) {
+      const double ez = std::exp(k * h.midpoints[p].y()) * h.normals[p].y() * h.lengths[p];
+      Ifk[i] += 2.0 * ez;                    // int_C e^{kz} n_z dl, both halves
+      Id[i] += 2.0 * h.potential[p] * ez;    // int_C psi_3 e^{kz} n_z dl
+    }
+  }
+  const auto& x = m.x;
+  const double A0 = trapz(x, [&](std::size_t i) { return a[i]; });
+  const double B0 = trapz(x, [&](std::size_t i) { return b[i]; });
+  const double xa = trapz(x, [&](std::size_t i) { return x[i] * a[i]; });
+  const double xb = trapz(x, [&](std::size_t i) { return x[i] * b[i]; });
+  const double xxa = trapz(x, [&](std::size_t i) { return x[i] * x[i] * a[i]; });
+  const double xxb = trapz(x, [&](std::size_t i) { return x[i] * x[i] * b[i]; });
+  const double Aw = trapz(x, [&](std::size_t i) { return bwl[i]; });
+  const double xAw = trapz(x, [&](std::size_t i) { return x[i] * bwl[i]; });
+  const double xxAw = trapz(x, [&](std::size_t i) { return x[i] * x[i] * bwl[i]; });
+  const double mass = rho * m.volume_m3, I55 = mass * m.kyy_m * m.kyy_m;
+  const double w2 = w * w;
+  // STF (1970) eqs. for head seas, transom terms omitted.
+  const double A33 = A0, B33 = B0, C33 = rho * g * Aw;
+  const double A35 = -xa - U / w2 * B0, B35 = -xb + U * A0, C35 = -rho * g * xAw;
+  const double A53 = -xa + U / w2 * B0, B53 = -xb - U * A0, C53 = -rho * g * xAw;
+  const double A55 = xxa + U * U / w2 * A0, B55 = xxb + U * U / w2 * B0;
+  const double C55 = rho * g * xxAw + rho * g * m.volume_m3 * (-m.zg_minus_zb_m);
+  // Excitation per unit wave amplitude: Froude-Krylov i rho g e^{ikx} int e^{kz} n_z, and the
+  // diffraction part from D(x) = int phi_D n_z = -omega0 e^{ikx} int psi_3 e^{kz} n_z,
+  // sectional force rho (i omega_e - U d/dx) D, integrated by parts.
+  auto fk = [&](std::size_t i) { return I * rho * g * std::exp(I * k * x[i]) * Ifk[i]; };
+  auto D = [&](std::size_t i) { return -w0 * std::exp(I * k * x[i]) * Id[i]; };
+  const cd F3 = trapz_c(x, [&](std::size_t i) { return fk(i) + rho * I * w * D(i); });
+  const cd F5 = -trapz_c(x, [&](std::size_t i) { return x[i] * (fk(i) + rho * I * w * D(i)); }) -
+                rho * U * trapz_c(x, [&](std::size_t i) { return D(i); });
+  Eigen::Matrix2cd Z;
+  Z << -w2 * (mass + A33) + I * w * B33 + C33, -w2 * A35 + I * w * B35 + C35,
+       -w2 * A53 + I * w * B53 + C53, -w2 * (I55 + A55) + I * w * B55 + C55;
+  const Eigen::Vector2cd eta = Z.partialPivLu().solve(Eigen::Vector2cd(F3, F5));
+  r.heave = eta(0);
+  r.pitch = eta(1);
+  if (!std::isfinite(std::abs(r.heave)) || !std::isfinite(std::abs(r.pitch)))
+    throw NumericalError("strip theory: non-finite motions at lambda/L = " + std::to_string(lol));
+  r.rao = to_rao(lol, r.heave, r.pitch, k);
+  // Gerritsma-Beukelman: R = (k / (2 omega_e)) int (b33 - U da33/dx) |V_z|^2 dx, with the
+  // relative vertical velocity V_z = i omega_e (z3 - x z5) + U z5 - i omega0 zeta(x) e^{-k T*}.
+  double R = 0;
+  std::vector<double> integrand(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    double dadx = 0;
+    if (n > 1) {
+      const std::size_t lo = i == 0 ? 0 : i - 1, hi = i + 1 < n ? i + 1 : n - 1;
+      dadx = (a[hi] - a[lo]) / (x[hi] - x[lo]);
+    }
+    const double bprime = b[i] - U * dadx;
+    const SubmergedSection& s = m.sections[i];
+    const double Tstar = bwl[i] > 0 ? s.area_m2 / bwl[i] : s.depth_m;
+    const double smith = opt.smith_correction ? std::exp(-k * Tstar) : 1.0;
+    const cd zeta = -I * std::exp(I * k * x[i]);
+    const cd Vz = I * w * (r.heave - x[i] * r.pitch) + U * r.pitch - I * w0 * zeta * smith;
+    integrand[i] = bprime * std::norm(Vz);
+  }
+  R = k / (2.0 * w) * trapz(x, [&](std::size_t i) { return integrand[i]; });
+  r.sigma_aw = R * m.lpp_m / (rho * g * m.beam_m * m.beam_m);
+  return r;
+}
+
+std::pair<double, double> vertical_motion_at(const HeadSeaResponse& r, double x_m) {
+  const cd z = r.heave - x_m * r.pitch;
+  return {std::abs(z), wrap_phase(-(std::arg(z) + 0.5 * pi))};
+}
+
+}  // namespace propwave

@@ -1,0 +1,77 @@
+#pragma once
+// Coupled heave and pitch in regular head waves at forward speed by strip theory:
+// Salvesen, Tuck & Faltinsen (1970), "Ship motions and sea loads", Trans. SNAME 78, with
+// Froude-Krylov plus diffraction excitation (the diffraction force from the sections'
+// radiation potentials by Green's theorem, STF sec. 3), the speed terms of STF's
+// coefficients, and transom terms left out (the KCS transom is above the waterline at the
+// design draft; a warning is recorded when the aftmost section carries area).
+// Added resistance by Gerritsma & Beukelman (1972), "Analysis of the resistance increase in
+// waves of a fast cargo ship", ISP 19(217): the radiated energy of the relative vertical
+// motion, with Smith's depth correction on the wave's vertical velocity.
+//
+// Frame and phases: method.md section 4 (x forward from the CG, z up, heave up, pitch bow
+// down, zeta = zeta_a sin(omega_e t) at the CG, motions as lags).
+#include <complex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "propwave/environment/water.hpp"
+#include "propwave/seakeeping/hull.hpp"
+#include "propwave/seakeeping/motion_rao.hpp"
+
+namespace propwave {
+
+struct StripShip {
+  double lpp_m = 0;
+  double draft_m = 0;            // mean draft at midship
+  double trim_m = 0;             // T_aft - T_fwd
+  double lcg_from_midship_m = 0; // + forward
+  double vcg_m = 0;              // above the calm waterline
+  double kyy_m = 0;
+  double displacement_m3 = 0;    // mass = rho * this; 0 = the hull's own volume
+};
+
+enum class SectionMethod { frank, lewis };
+
+struct StripOptions {
+  SectionMethod method = SectionMethod::frank;
+  int panels = 16;               // Frank panels per half section
+  int multipoles = 10;           // Ursell-Tasai terms
+  // Frank above this fraction of a section's first irregular frequency switches that section
+  // to its Lewis form (irregular frequencies spoil source methods there).
+  double irregular_guard = 0.85;
+  bool smith_correction = true;  // e^{-k T*} on the wave's vertical velocity in the added resistance
+};
+
+// A hull prepared at a draft and trim: its submerged sections, relative to the CG.
+struct StripModel {
+  std::vector<SubmergedSection> sections;
+  std::vector<double> x;          // section positions from the CG, + forward
+  double lpp_m = 0, beam_m = 0;
+  double volume_m3 = 0;           // used for the mass
+  double kyy_m = 0;
+  double zg_minus_zb_m = 0;       // vertical CG above the centre of buoyancy
+  std::vector<std::string> notes;
+};
+
+StripModel make_strip_model(const Hull& hull, const StripShip& ship);
+
+struct HeadSeaResponse {
+  double lambda_over_L = 0, wave_number = 0, omega0 = 0, omega_e = 0;
+  // Complex amplitudes per unit wave amplitude, x(t) = Re{X e^{i omega_e t}}, with the wave at
+  // the CG Re{-i e^{i omega_e t}} = sin(omega_e t).
+  std::complex<double> heave, pitch;
+  MotionRao rao;                      // method.md's amplitudes and lags
+  double sigma_aw = 0;                // Gerritsma-Beukelman, R_w L / (rho g zeta_a^2 B^2)
+  double sections_lewis = 0;          // sections solved by their Lewis form at this frequency
+};
+
+HeadSeaResponse head_sea_response(const StripModel& model, const StripOptions& options,
+                                  double lambda_over_L, double speed_mps, const Water& water);
+
+// Amplitude and lag of the vertical motion of a point x_m forward of the CG (the propeller:
+// x < 0), z = heave - x pitch, in method.md's convention, per unit wave amplitude.
+std::pair<double, double> vertical_motion_at(const HeadSeaResponse& r, double x_m);
+
+}  // namespace propwave
