@@ -11,6 +11,7 @@
 #include "propwave/io/files.hpp"
 #include "propwave/io/report.hpp"
 #include "propwave/io/results.hpp"
+#include "propwave/io/transfer_functions.hpp"
 
 namespace propwave::app {
 
@@ -52,6 +53,18 @@ Action add_run(CLI::App& app) {
     const StudyResult res = run_study(cfg, ro, store, progress);
     progress.finish();
     io::write_study_tables(dir, cfg, res, inputs);
+    // The transfer functions over a range of wave lengths, for the report's figure: the
+    // table's own rows for a table, a fine grid for a computed source.
+    std::vector<double> grid;
+    if (auto table = std::dynamic_pointer_cast<const MotionRaoTable>(cfg.motions)) {
+      for (const auto& r : table->rows()) grid.push_back(r.lambda_over_L);
+    } else {
+      grid = io::parse_lambda_range("0.5:2.0:0.025");
+    }
+    io::write_file_atomic(dir / "transfer_functions.csv",
+                          io::render(io::transfer_function_table(cfg, grid, true), io::OutputFormat::csv));
+    if (!cfg.reference_motions.empty())
+      io::write_file_atomic(dir / "reference_motions.csv", io::read_text_file(cfg.reference_motions));
     FigureOutcome figs;
     if (o->no_figures) figs.note = "Figures were not drawn (--no-figures).";
     else figs = make_figures(dir);

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   reg(propwave::app::add_run);
   reg(propwave::app::add_verify);
   reg(propwave::app::add_hydrostatics);
+  reg(propwave::app::add_rao);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -68,23 +68,45 @@ def fig_openwater(d, outdir, meta):
     save(fig, outdir, "openwater.png")
 
 
-def fig_motions(meta, outdir):
-    tf = meta["motions"]["transfer_functions"]
-    x = [r["lambda_L"] for r in tf]
-    fig, axs = plt.subplots(1, 2, figsize=(9, 3.6))
-    axs[0].plot(x, [r["heave_amp"] for r in tf], "o-", label="heave $z_a/\\zeta_a$")
-    axs[0].plot(x, [r["pitch_amp"] for r in tf], "s--", label="pitch $\\theta_a/(k\\zeta_a)$")
-    axs[0].set_xlabel("$\\lambda/L$")
-    axs[0].legend()
-    axs[0].grid(alpha=0.3)
-    axs[1].plot(x, [r["heave_phase"] for r in tf], "o-", label="heave lag $\\phi_h$")
-    axs[1].plot(x, [r["pitch_phase"] for r in tf], "s--", label="pitch lag $\\phi_p$")
-    axs[1].set_xlabel("$\\lambda/L$")
-    axs[1].set_ylabel("rad")
-    axs[1].legend()
-    axs[1].grid(alpha=0.3)
-    fig.suptitle(f"Transfer functions ({meta['motions']['source']})")
+def fig_motions(d, meta, outdir):
+    """Transfer functions: the source's curve (transfer_functions.csv), the study's wave lengths,
+    and a reference table when the case names one."""
+    tf_path = os.path.join(d, "transfer_functions.csv")
+    curve = read_csv(tf_path) if os.path.exists(tf_path) else []
+    ref_path = os.path.join(d, "reference_motions.csv")
+    ref = read_csv(ref_path) if os.path.exists(ref_path) else []
+    pts = meta["motions"]["transfer_functions"]
+    fig, axs = plt.subplots(2, 2, figsize=(10, 6.5), sharex=True)
+    src = meta["motions"]["source"]
+    for (ax, key, lab) in [(axs[0][0], "heave_amp", "heave $z_a/\\zeta_a$"),
+                           (axs[0][1], "pitch_amp", "pitch $\\theta_a/(k\\zeta_a)$"),
+                           (axs[1][0], "heave_phase", "heave lag $\\phi_h$ [rad]"),
+                           (axs[1][1], "pitch_phase", "pitch lag $\\phi_p$ [rad]")]:
+        if curve:
+            ax.plot([r["lambda_L"] for r in curve], [r[key] for r in curve], "b-", label=src)
+        ax.plot([r["lambda_L"] for r in pts], [r[key] for r in pts], "bo", label="study cases")
+        if ref:
+            ax.plot([r["lambda_L"] for r in ref], [r[key] for r in ref], "rs", label="reference table")
+        ax.set_ylabel(lab)
+        ax.grid(alpha=0.3)
+    for ax in axs[1]:
+        ax.set_xlabel("$\\lambda/L$")
+    axs[0][0].legend(fontsize=8)
+    if curve and "sigma_aw" in curve[0]:
+        pass
+    fig.suptitle(f"Heave and pitch in head waves (phases: lags behind the wave at the CG)")
     save(fig, outdir, "motions.png")
+    if curve and "sigma_aw" in curve[0]:
+        fig, ax = plt.subplots(figsize=(6.4, 4.2))
+        for key in [k for k in curve[0] if k.startswith("sigma_aw")]:
+            ax.plot([r["lambda_L"] for r in curve], [r[key] for r in curve], label=key)
+        sig = meta["resistance"]["sigma_aw"]
+        ax.plot([r["lambda_L"] for r in sig], [r["sigma_aw"] for r in sig], "ko", label="used in the study")
+        ax.set_xlabel("$\\lambda/L$")
+        ax.set_ylabel("$\\sigma_{aw}$")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+        save(fig, outdir, "sigma_aw.png")
 
 
 def by_motion(rows):
@@ -181,7 +203,7 @@ def main(d):
     hs = sorted({r["H_lambda"] for r in rows})
     h_ref = min(hs, key=lambda h: abs(h - 1 / 60))
     fig_openwater(d, outdir, meta)
-    fig_motions(meta, outdir)
+    fig_motions(d, meta, outdir)
     metric_panels([r for r in rows if abs(r["H_lambda"] - h_ref) < 1e-12], "lambda_L",
                   "$\\lambda/L$", f"Mean propeller loading versus wave length, H/$\\lambda$ = "
                   f"{steepness_label(h_ref)}", outdir, "kt_vs_lambda.png")

@@ -5,6 +5,9 @@
 #include "propwave/core/constants.hpp"
 #include "propwave/core/error.hpp"
 #include "propwave/io/csv.hpp"
+#include "propwave/io/hull_io.hpp"
+#include "propwave/io/rao_formats.hpp"
+#include "propwave/resistance/liu_papanikolaou.hpp"
 #include "propwave/io/tables.hpp"
 #include "propwave/io/toml_reader.hpp"
 
@@ -30,6 +33,7 @@ Ship read_ship(TomlSection s, double g) {
                                std::sqrt(g * ship.lpp_m);
   ship.lcg_from_midship_m = s.number_or("lcg_from_midship_m", 0.0, "LCG in m, + forward of midship");
   ship.vcg_m = s.number_or("vcg_m", 0.0, "the CG height above the calm waterline in m");
+  ship.trim_m = s.number_or("trim_m", 0.0, "the trim T_aft - T_fwd in m");
   s.finish();
   return ship;
 }
@@ -85,18 +89,116 @@ void read_propeller(TomlSection s, StudyConfig& cfg) {
   s.finish();
 }
 
-std::shared_ptr<const AddedResistanceSource> read_added(TomlSection& s) {
-  const std::string kind = s.choice("added", {"table"}, std::string("table"));
-  (void)kind;
-  return std::make_shared<SigmaAwTable>(
-      read_sigma_aw_csv(s.existing_path("sigma_aw_table", "a CSV with columns lambda_L, sigma_aw")));
+std::shared_ptr<const AddedResistanceSource> read_added(TomlSection& s, const StudyConfig& cfg,
+                                                       const std::shared_ptr<const Hull>& hull) {
+  const std::string kind = s.choice("added", {"table", "gerritsma_beukelman", "liu_papanikolaou"}, std::string("table"));
+  if (kind == "table")
+    return std::make_shared<SigmaAwTable>(
+        read_sigma_aw_csv(s.existing_path("sigma_aw_table", "a CSV with columns lambda_L, sigma_aw")));
+  if (kind == "gerritsma_beukelman") {
+    if (!cfg.strip) s.fail("added", "\"gerritsma_beukelman\"", "a [hull] table (the method needs the hull's strip solution)");
+    return std::make_shared<GerritsmaBeukelmanAddedResistance>(cfg.strip);
+  }
+  const double cb_default = cfg.ship.displacement_m3 / (cfg.ship.lpp_m * cfg.ship.beam_m * cfg.ship.draft_m);
+  const double cb = s.number_in("block_coefficient", cb_default, 0.3, 0.95, "C_B, 0.3 to 0.95 (default: displacement / (L B T))");
+  std::optional<double> le;
+  if (s.has("entrance_length_m")) le = s.positive("entrance_length_m", "the length of entrance L_E in m (> 0)");
+  else if (!hull) s.fail_missing("entrance_length_m", "the length of entrance L_E in m, or a [hull] table to measure it");
+  return make_liu_papanikolaou(cfg, cb, le);
+}
+
+}  // namespace
+
+std::shared_ptr<const AddedResistanceSource> make_liu_papanikolaou(const StudyConfig& cfg,
+                                                                   std::optional<double> cb,
+                                                                   std::optional<double> le) {
+  LiuPapanikolaouShip lp;
+  lp.lpp_m = cfg.ship.lpp_m;
+  lp.beam_m = cfg.ship.beam_m;
+  lp.draft_m = cfg.ship.draft_m;
+  lp.trim_m = cfg.ship.trim_m;
+  lp.kyy_over_L = cfg.ship.kyy_m / cfg.ship.lpp_m;
+  lp.speed_mps = cfg.ship.speed_mps;
+  lp.gravity_mps2 = cfg.water.gravity_mps2;
+  lp.block_coefficient = cb.value_or(cfg.ship.displacement_m3 / (cfg.ship.lpp_m * cfg.ship.beam_m * cfg.ship.draft_m));
+  if (le) lp.entrance_length_m = *le;
+  else if (cfg.strip && cfg.strip->hull) lp.entrance_length_m = entrance_length(*cfg.strip->hull, cfg.ship.draft_m, cfg.ship.trim_m);
+  else throw InputError(cfg.case_file.string(), "resistance.entrance_length_m", "", "the length of entrance, or a [hull] table to measure it");
+  return std::make_shared<LiuPapanikolaouAddedResistance>(lp);
+}
+
+namespace {
+
+std::shared_ptr<const Hull> read_hull_table(std::optional<TomlSection> h, const Ship& ship) {
+  if (!h) return nullptr;
+  const auto file = h->existing_path("file", "a hull file: .fix (NMRI offsets), .csv (x, y, z stations), .obj or .stl");
+  const double scale = h->fraction_or("scale", 1.0, "a positive factor, e.g. \"1/31.6\"");
+  if (!(scale > 0)) h->fail("scale", format_number(scale), "a positive factor");
+  MeshFrame mesh;
+  const double lpp_file = h->number_or("lpp_in_file", ship.lpp_m / scale, "the Lpp in the file's units");
+  mesh.lpp = lpp_file;
+  mesh.x_ap = h->number_or("x_ap", 0.0, "meshes: x of the AP in the file's units");
+  mesh.z_base = h->number_or("z_base", 0.0, "meshes: z of the base line in the file's units");
+  mesh.bow_towards_minus_x = h->bool_or("bow_towards_minus_x", false);
+  mesh.stations = static_cast<int>(h->integer_or("stations", 41, 5, 400, "meshes: stations to cut, 5 to 400"));
+  h->finish();
+  auto hull = std::make_shared<Hull>(scaled(read_hull(file, lpp_file, mesh), scale));
+  if (std::abs(hull->lpp_m - ship.lpp_m) > 0.01 * ship.lpp_m)
+    throw InputError(file.string(), "Lpp after scaling", format_number(hull->lpp_m),
+                     "the ship's lpp_m " + format_number(ship.lpp_m) + " within 1 % (check [hull] scale and lpp_in_file)");
+  return hull;
+}
+
+std::shared_ptr<const StripSetup> make_strip(const std::shared_ptr<const Hull>& hull, std::optional<TomlSection> t,
+                                             const StudyConfig& cfg) {
+  if (!hull) {
+    if (t) t->fail("method", "", "a [hull] table: strip theory needs the hull");
+    return nullptr;
+  }
+  StripOptions o;
+  if (t) {
+    o.method = t->choice("method", {"frank", "lewis"}, std::string("frank")) == "lewis" ? SectionMethod::lewis : SectionMethod::frank;
+    o.panels = static_cast<int>(t->integer_or("panels", 16, 4, 200, "panels per half section, 4 to 200"));
+    o.multipoles = static_cast<int>(t->integer_or("multipoles", 10, 2, 40, "multipole terms, 2 to 40"));
+    o.irregular_guard = t->number_in("irregular_guard", 0.85, 0.0, 10.0, "a fraction of the first irregular frequency (0 switches it off)");
+    o.smith_correction = t->bool_or("smith_correction", true);
+    t->finish();
+  }
+  StripShip ss;
+  ss.lpp_m = cfg.ship.lpp_m;
+  ss.draft_m = cfg.ship.draft_m;
+  ss.trim_m = cfg.ship.trim_m;
+  ss.lcg_from_midship_m = cfg.ship.lcg_from_midship_m;
+  ss.vcg_m = cfg.ship.vcg_m;
+  ss.kyy_m = cfg.ship.kyy_m;
+  ss.displacement_m3 = cfg.ship.displacement_m3;
+  auto setup = std::make_shared<StripSetup>();
+  setup->hull = hull;
+  setup->model = make_strip_model(*hull, ss);
+  setup->options = o;
+  setup->speed_mps = cfg.ship.speed_mps;
+  setup->water = cfg.water;
+  return setup;
 }
 
 void read_motions(TomlSection s, StudyConfig& cfg) {
-  const std::string source = s.choice("source", {"table"}, std::string("table"));
-  (void)source;
-  cfg.motions = std::make_shared<MotionRaoTable>(read_motion_csv(s.existing_path(
-      "table", "a CSV with columns lambda_L, heave_amp, heave_phase, pitch_amp, pitch_phase")));
+  const std::string source = s.choice("source", {"table", "strip_theory", "wamit", "aqwa"}, std::string("table"));
+  if (source == "table") {
+    cfg.motions = std::make_shared<MotionRaoTable>(read_motion_csv(s.existing_path(
+        "table", "a CSV with columns lambda_L, heave_amp, heave_phase, pitch_amp, pitch_phase")));
+  } else if (source == "strip_theory") {
+    if (!cfg.strip) s.fail("source", "\"strip_theory\"", "a [hull] table: strip theory computes the motions from the hull");
+    cfg.motions = std::make_shared<StripTheoryMotions>(cfg.strip);
+  } else {
+    ForeignRaoOptions o;
+    o.lpp_m = cfg.ship.lpp_m;
+    o.g = cfg.water.gravity_mps2;
+    o.ulen_m = s.number_or("ulen_m", 1.0, "WAMIT's ULEN in m");
+    o.origin_x_from_cg_m = s.number_or("origin_x_from_cg_m", 0.0, "x of the code's reference point from the CG, m (+ forward)");
+    o.heading_deg = s.number_or("heading_deg", 180.0, "the wave heading in the file (head waves: 180)");
+    const auto file = s.existing_path("file", source == "wamit" ? "a WAMIT .4 motions file" : "an AQWA .LIS listing");
+    cfg.motions = std::make_shared<MotionRaoTable>(source == "wamit" ? read_wamit_4(file, o) : read_aqwa_lis(file, o));
+  }
   cfg.phase_sign = s.choice("phase_sign", {"lag", "printed"}, std::string("lag")) == "lag"
                        ? PhaseSign::lag
                        : PhaseSign::printed;
@@ -140,6 +242,9 @@ StudyConfig read_case_file(const std::filesystem::path& path,
   cfg.water = read_water(root.opt_table("water"), cfg.water_label);
   cfg.ship = read_ship(root.table("ship"), cfg.water.gravity_mps2);
   read_propeller(root.table("propeller"), cfg);
+  const std::shared_ptr<const Hull> hull = read_hull_table(root.opt_table("hull"), cfg.ship);
+  if (hull) cfg.hull_file = hull->source;
+  cfg.strip = make_strip(hull, root.opt_table("strip_theory"), cfg);
 
   TomlSection inter = root.table("interaction");
   cfg.wake_fraction = inter.number_in("wake_fraction", NAN, 0.0, 0.95, "the wake fraction w, 0 to 0.95");
@@ -149,7 +254,7 @@ StudyConfig read_case_file(const std::filesystem::path& path,
 
   TomlSection res = root.table("resistance");
   cfg.calm_resistance_N = res.positive("calm_N", "the calm-water resistance R_c in N (> 0)");
-  cfg.added_resistance = read_added(res);
+  cfg.added_resistance = read_added(res, cfg, hull);
   res.finish();
 
   TomlSection waves = root.table("waves");
@@ -177,6 +282,11 @@ StudyConfig read_case_file(const std::filesystem::path& path,
     cfg.time.output_every = static_cast<int>(t->integer_or("output_every", 1, 1, 100000, "a positive integer"));
     t->finish();
   }
+  if (auto rep = root.opt_table("report")) {
+    if (rep->has("reference_motions"))
+      cfg.reference_motions = rep->existing_path("reference_motions", "a motion table (CSV) drawn beside the transfer functions");
+    rep->finish();
+  }
   root.finish();
   // Every wave length must lie inside the tables that describe it: fail now, naming the table.
   for (double lol : cfg.lambda_over_L) {
@@ -190,11 +300,18 @@ nlohmann::json resolved_inputs(const StudyConfig& cfg) {
   using nlohmann::json;
   json j;
   j["study"] = {{"name", cfg.name}, {"description", cfg.description}, {"case_file", cfg.case_file.string()}};
+  if (cfg.strip) {
+    const auto& o = cfg.strip->options;
+    j["hull"] = {{"file", cfg.hull_file}, {"stations", cfg.strip->model.sections.size()},
+                 {"strip_theory", {{"method", o.method == SectionMethod::frank ? "frank" : "lewis"}, {"panels", o.panels},
+                                   {"multipoles", o.multipoles}, {"irregular_guard", o.irregular_guard},
+                                   {"smith_correction", o.smith_correction}}}};
+  }
   const Ship& s = cfg.ship;
   j["ship"] = {{"name", s.name}, {"lpp_m", s.lpp_m}, {"beam_m", s.beam_m}, {"draft_m", s.draft_m},
                {"displacement_m3", s.displacement_m3}, {"kyy_m", s.kyy_m}, {"scale", s.scale},
                {"speed_mps", s.speed_mps}, {"froude", s.froude()},
-               {"lcg_from_midship_m", s.lcg_from_midship_m}, {"vcg_m", s.vcg_m}};
+               {"lcg_from_midship_m", s.lcg_from_midship_m}, {"vcg_m", s.vcg_m}, {"trim_m", s.trim_m}};
   j["water"] = {{"label", cfg.water_label}, {"density_kgpm3", cfg.water.density_kgpm3},
                 {"kinematic_viscosity_m2ps", cfg.water.kinematic_viscosity_m2ps},
                 {"gravity_mps2", cfg.water.gravity_mps2}};

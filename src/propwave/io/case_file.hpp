@@ -17,4 +17,10 @@ StudyConfig read_case_file(const std::filesystem::path& path,
 // into summary.json and hashed into the resume fingerprint.
 nlohmann::json resolved_inputs(const StudyConfig& cfg);
 
+// The Liu & Papanikolaou added resistance for the study's ship: C_B defaults to
+// displacement / (L B T), the length of entrance to the hull's (InputError without either).
+std::shared_ptr<const AddedResistanceSource> make_liu_papanikolaou(const StudyConfig& cfg,
+                                                                   std::optional<double> block_coefficient,
+                                                                   std::optional<double> entrance_length_m);
+
 }  // namespace propwave::io

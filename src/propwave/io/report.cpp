@@ -64,7 +64,8 @@ std::string report_markdown(const StudyConfig& cfg, const StudyResult& res,
         "J = (1 - w) Vs / (n D). SI units: rad/s, m, N, rev/s.\n\n";
   md += markdown(selfprop_table(res.waves), 5) + "\n";
   md += figure(figs, "openwater.png", "Open-water curve with the self-propulsion operating points");
-  md += figure(figs, "motions.png", "Heave and pitch transfer functions used");
+  md += figure(figs, "motions.png", "Heave and pitch transfer functions used (transfer_functions.csv)");
+  md += figure(figs, "sigma_aw.png", "Non-dimensional added resistance");
 
   md += "## Propeller under prescribed motions (method.md steps 5-7)\n\n";
   md += "Means over whole encounter periods after the start-up; amplitudes by least-squares "

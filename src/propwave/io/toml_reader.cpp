@@ -161,6 +161,17 @@ std::optional<double> parse_fraction(const std::string& s) {
 }
 }  // namespace
 
+double TomlSection::fraction_or(const std::string& key, double fallback, const std::string& expected) {
+  const toml::node* n = node(key);
+  if (!n) return fallback;
+  std::optional<double> v;
+  if (auto f = n->as_floating_point()) v = f->get();
+  else if (auto i = n->as_integer()) v = static_cast<double>(i->get());
+  else if (auto str = n->as_string()) v = parse_fraction(str->get());
+  if (!v || !std::isfinite(*v)) fail(key, node_text(*n), expected);
+  return *v;
+}
+
 std::vector<double> TomlSection::number_list(const std::string& key, const std::string& expected) {
   const toml::node* n = node(key);
   if (!n) fail_missing(key, expected);

@@ -34,6 +34,8 @@ class TomlSection {
   long long integer(const std::string& key, long long lo, long long hi,
                     const std::string& expected);
   bool bool_or(const std::string& key, bool fallback);
+  // A number, or a fraction written as a string ("1/31.6").
+  double fraction_or(const std::string& key, double fallback, const std::string& expected);
   std::string string(const std::string& key, const std::string& expected);
   std::string string_or(const std::string& key, const std::string& fallback,
                         const std::string& expected);

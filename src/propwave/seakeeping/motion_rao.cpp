@@ -22,6 +22,11 @@ double wrap_phase(double p) {
   return p - pi;
 }
 
+std::pair<double, double> vertical_motion(const MotionRao& r, double k, double x) {
+  const auto z = to_complex(r.heave_amp, r.heave_phase) - x * k * to_complex(r.pitch_amp, r.pitch_phase);
+  return from_complex(z);
+}
+
 namespace {
 std::vector<double> unwrap(std::vector<double> p) {
   for (std::size_t i = 1; i < p.size(); ++i) {

@@ -26,6 +26,10 @@ std::complex<double> to_complex(double amp, double phase_lag);
 std::pair<double, double> from_complex(std::complex<double> x);
 double wrap_phase(double phase);
 
+// Amplitude (per unit wave amplitude) and lag of the vertical motion z = heave - x pitch of a
+// point x forward of the CG (the propeller: x < 0), for wave number k.
+std::pair<double, double> vertical_motion(const MotionRao& r, double wave_number, double x_m);
+
 // Where a case's motions come from (method.md step 2): a table, or a computation.
 class MotionSource {
  public:

@@ -225,11 +225,15 @@ LewisForm lewis_form(double b, double d, double area) {
     f.half_beam = b;
     f.draft = d;
     f.area_coefficient = sigma;
-    // No loops: the mapping derivative 1 - a1 e^{-2it} - 3 a3 e^{-4it} must not vanish on the contour.
-    for (int k = 0; k <= 90; ++k) {
-      const double t = 0.5 * pi * k / 90.0;
-      const cd dz = 1.0 - f.a1 * std::exp(-2.0 * I * t) - 3.0 * f.a3 * std::exp(-4.0 * I * t);
+    // No loops: the mapping derivative 1 - a1 e^{-2it} - 3 a3 e^{-4it} must not vanish on the
+    // contour, and the quarter contour must stay inside the quadrant (y > 0, depth > 0).
+    for (int k = 0; k <= 180; ++k) {
+      const double t = 0.5 * pi * k / 180.0;
+      const cd e = std::exp(I * t);
+      const cd dz = 1.0 - f.a1 / (e * e) - 3.0 * f.a3 / (e * e * e * e);
       if (std::abs(dz) < 1e-3) return std::optional<LewisForm>{};
+      const cd z = e + f.a1 / e + f.a3 / (e * e * e);
+      if ((k < 180 && !(z.real() > 0)) || (k > 0 && !(z.imag() > 0))) return std::optional<LewisForm>{};
     }
     if (f.a3 <= -1.0 / 3.0 || f.a3 >= 1.0) return std::optional<LewisForm>{};
     return std::optional<LewisForm>{f};

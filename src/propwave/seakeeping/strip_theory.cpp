@@ -166,9 +166,4 @@ HeadSeaResponse head_sea_response(const StripModel& m, const StripOptions& opt, 
   return r;
 }
 
-std::pair<double, double> vertical_motion_at(const HeadSeaResponse& r, double x_m) {
-  const cd z = r.heave - x_m * r.pitch;
-  return {std::abs(z), wrap_phase(-(std::arg(z) + 0.5 * pi))};
-}
-
 }  // namespace propwave

@@ -70,8 +70,4 @@ struct HeadSeaResponse {
 HeadSeaResponse head_sea_response(const StripModel& model, const StripOptions& options,
                                   double lambda_over_L, double speed_mps, const Water& water);
 
-// Amplitude and lag of the vertical motion of a point x_m forward of the CG (the propeller:
-// x < 0), z = heave - x pitch, in method.md's convention, per unit wave amplitude.
-std::pair<double, double> vertical_motion_at(const HeadSeaResponse& r, double x_m);
-
 }  // namespace propwave

@@ -14,6 +14,7 @@
 #include "propwave/propeller/solver.hpp"
 #include "propwave/resistance/resistance.hpp"
 #include "propwave/seakeeping/motion_rao.hpp"
+#include "propwave/seakeeping/strip_sources.hpp"
 
 namespace propwave {
 
@@ -39,6 +40,7 @@ struct Ship {
   double speed_mps = 0;         // Vs
   double lcg_from_midship_m = 0;  // LCG, positive forward of midship
   double vcg_m = 0;             // CG height above the calm waterline (negative below)
+  double trim_m = 0;            // T_aft - T_fwd (+ by the stern), for the hull computations
   double froude() const;
   Eigen::Vector3d cg_position() const { return {0.0, 0.0, vcg_m}; }
 };
@@ -72,6 +74,10 @@ struct StudyConfig {
   std::vector<double> H_over_lambda;
 
   std::shared_ptr<const MotionSource> motions;
+  // The hull prepared for strip theory, when the case file has a [hull] table (null otherwise).
+  std::shared_ptr<const StripSetup> strip;
+  std::string hull_file;
+  std::filesystem::path reference_motions;  // [report] reference_motions: a table drawn with the transfer functions
   PhaseSign phase_sign = PhaseSign::lag;
   PitchPivot pivot = PitchPivot::propeller;
   bool orbital_inflow = false;

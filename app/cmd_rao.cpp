@@ -1,0 +1,53 @@
+// propwave rao CASE.toml --lambda-over-L 0.6:2.0:0.05: heave and pitch transfer functions.
+#include <cmath>
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "propwave/core/constants.hpp"
+#include "propwave/core/error.hpp"
+#include "propwave/io/case_file.hpp"
+#include "propwave/io/files.hpp"
+#include "propwave/io/rao_formats.hpp"
+#include "propwave/io/result_table.hpp"
+#include "propwave/io/transfer_functions.hpp"
+
+namespace propwave::app {
+
+Action add_rao(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "rao",
+      "Heave and pitch transfer functions of the case's motion source (table, strip_theory,\n"
+      "wamit, aqwa) in head waves at the ship's speed, in method.md's convention: heave_amp =\n"
+      "z_a/zeta_a, pitch_amp = theta_a/(k zeta_a), phases are lags [rad] behind the wave at the\n"
+      "CG; prop_heave_* is the vertical motion of the propeller hub (heave - x_p pitch).\n"
+      "--sigma-aw adds sigma_aw of the case's added-resistance source and of every method the\n"
+      "case can evaluate.");
+  struct Opts {
+    std::string file, range = "0.5:2.0:0.05", format = "table", wamit_out;
+    std::vector<std::string> overrides;
+    bool sigma = false;
+  };
+  auto o = std::make_shared<Opts>();
+  cmd->add_option("case", o->file, "Study case file (TOML)")->required();
+  cmd->add_option("--lambda-over-L", o->range, "START:STOP:STEP or a comma list of lambda/L")->capture_default_str();
+  cmd->add_flag("--sigma-aw", o->sigma, "Add the non-dimensional added resistance sigma_aw");
+  cmd->add_option("--wamit-out", o->wamit_out, "Also write the transfer functions as a WAMIT .4 file (ULEN = Lpp)");
+  add_format_option(*cmd, o->format);
+  add_set_option(*cmd, o->overrides);
+  return [o] {
+    const auto format = io::parse_output_format(o->format);
+    const StudyConfig cfg = io::read_case_file(o->file, o->overrides);
+    const std::vector<double> lol = io::parse_lambda_range(o->range);
+    const io::ResultTable t = io::transfer_function_table(cfg, lol, o->sigma);
+    if (!o->wamit_out.empty()) {
+      std::vector<MotionRao> rows;
+      for (double x : lol) rows.push_back(cfg.motions->at(x));
+      io::write_file_atomic(o->wamit_out, io::wamit_4(rows, cfg.ship.lpp_m, cfg.ship.lpp_m, cfg.water.gravity_mps2));
+    }
+    std::cout << io::render(t, format);
+    return 0;
+  };
+}
+
+}  // namespace propwave::app

@@ -1,0 +1,74 @@
+#include "propwave/io/transfer_functions.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <memory>
+
+#include "propwave/core/error.hpp"
+#include "propwave/io/case_file.hpp"
+#include "propwave/resistance/liu_papanikolaou.hpp"
+#include "propwave/waves/regular_wave.hpp"
+
+namespace propwave::io {
+namespace {
+double parse_number(const std::string& s, const std::string& text) {
+  double v = 0;
+  auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || p != s.data() + s.size() || !(v > 0))
+    throw InputError("command line", "--lambda-over-L", "\"" + text + "\"", "START:STOP:STEP or a comma list of positive numbers");
+  return v;
+}
+}  // namespace
+
+std::vector<double> parse_lambda_range(const std::string& text) {
+  std::vector<double> out;
+  if (text.find(':') != std::string::npos) {
+    const auto a = text.find(':'), b = text.find(':', a + 1);
+    if (b == std::string::npos) throw InputError("command line", "--lambda-over-L", "\"" + text + "\"", "START:STOP:STEP");
+    const double lo = parse_number(text.substr(0, a), text), hi = parse_number(text.substr(a + 1, b - a - 1), text);
+    const double step = parse_number(text.substr(b + 1), text);
+    if (!(hi >= lo)) throw InputError("command line", "--lambda-over-L", "\"" + text + "\"", "STOP >= START");
+    const auto n = static_cast<long>(std::floor((hi - lo) / step + 1e-9));
+    if (n > 100000) throw InputError("command line", "--lambda-over-L", "\"" + text + "\"", "at most 100000 values");
+    for (long i = 0; i <= n; ++i) out.push_back(lo + static_cast<double>(i) * step);
+  } else {
+    std::size_t start = 0;
+    while (start <= text.size()) {
+      const auto comma = text.find(',', start);
+      out.push_back(parse_number(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start), text));
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+  }
+  return out;
+}
+
+ResultTable transfer_function_table(const StudyConfig& cfg, const std::vector<double>& lols, bool sigma) {
+  ResultTable t;
+  t.columns = {"lambda_L", "omega_e", "heave_amp", "heave_phase", "pitch_amp", "pitch_phase",
+               "prop_heave_amp", "prop_heave_phase"};
+  std::vector<std::pair<std::string, std::shared_ptr<const AddedResistanceSource>>> methods;
+  if (sigma) {
+    t.columns.push_back("sigma_aw");
+    if (cfg.strip) methods.emplace_back("gerritsma_beukelman", std::make_shared<GerritsmaBeukelmanAddedResistance>(cfg.strip));
+    if (auto lp = std::dynamic_pointer_cast<const LiuPapanikolaouAddedResistance>(cfg.added_resistance))
+      methods.emplace_back("liu_papanikolaou", lp);
+    else if (cfg.strip)
+      methods.emplace_back("liu_papanikolaou", make_liu_papanikolaou(cfg, std::nullopt, std::nullopt));
+    for (const auto& m : methods) t.columns.push_back("sigma_aw_" + m.first);
+  }
+  for (double lol : lols) {
+    const RegularWave w = head_wave(lol * cfg.ship.lpp_m, 0.0, cfg.ship.speed_mps, cfg.water.gravity_mps2);
+    const MotionRao r = cfg.motions->at(lol);
+    const auto [zp, pp] = vertical_motion(r, w.wave_number, cfg.hub_position.x());
+    std::vector<Cell> row{lol, w.omega_e, r.heave_amp, r.heave_phase, r.pitch_amp, r.pitch_phase, zp, pp};
+    if (sigma) {
+      row.push_back(cfg.added_resistance->sigma_aw(lol));
+      for (const auto& m : methods) row.push_back(m.second->sigma_aw(lol));
+    }
+    t.add(std::move(row));
+  }
+  return t;
+}
+
+}  // namespace propwave::io

@@ -1,0 +1,32 @@
+#include "propwave/seakeeping/strip_sources.hpp"
+
+#include <algorithm>
+
+#include "propwave/core/error.hpp"
+
+namespace propwave {
+
+MotionRao StripTheoryMotions::at(double lol) const {
+  if (!(lol > 0)) throw InputError("strip_theory", "lambda/L", std::to_string(lol), "a positive value");
+  return head_sea_response(s_->model, s_->options, lol, s_->speed_mps, s_->water).rao;
+}
+
+double GerritsmaBeukelmanAddedResistance::sigma_aw(double lol) const {
+  if (!(lol > 0)) throw InputError("gerritsma_beukelman", "lambda/L", std::to_string(lol), "a positive value");
+  return head_sea_response(s_->model, s_->options, lol, s_->speed_mps, s_->water).sigma_aw;
+}
+
+double entrance_length(const Hull& hull, double T, double trim) {
+  double ymax = 0;
+  std::vector<double> y;
+  for (const auto& st : hull.stations) {
+    y.push_back(submerged_section(st, draft_at(hull, st.x_m, T, trim)).half_beam_wl_m);
+    ymax = std::max(ymax, y.back());
+  }
+  if (!(ymax > 0)) throw InputError(hull.source, "draft", std::to_string(T), "a draft at which the hull has a waterline");
+  for (std::size_t i = hull.stations.size(); i-- > 0;)
+    if (y[i] >= 0.99 * ymax) return std::max(hull.lpp_m - hull.stations[i].x_m, 1e-6 * hull.lpp_m);
+  return hull.lpp_m;
+}
+
+}  // namespace propwave

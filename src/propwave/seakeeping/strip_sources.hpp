@@ -1,0 +1,46 @@
+#pragma once
+// Strip theory behind the pipeline's interfaces: motion source "strip_theory" and
+// added-resistance source "gerritsma_beukelman" (both computed from the hull, at the ship's
+// speed, for any lambda/L; no caching, every call computes).
+#include <memory>
+
+#include "propwave/resistance/resistance.hpp"
+#include "propwave/seakeeping/motion_rao.hpp"
+#include "propwave/seakeeping/strip_theory.hpp"
+
+namespace propwave {
+
+struct StripSetup {
+  std::shared_ptr<const Hull> hull;
+  StripModel model;
+  StripOptions options;
+  double speed_mps = 0;
+  Water water;
+};
+
+class StripTheoryMotions final : public MotionSource {
+ public:
+  explicit StripTheoryMotions(std::shared_ptr<const StripSetup> s) : s_(std::move(s)) {}
+  std::string name() const override { return "strip_theory"; }
+  MotionRao at(double lambda_over_L) const override;
+  const StripSetup& setup() const { return *s_; }
+
+ private:
+  std::shared_ptr<const StripSetup> s_;
+};
+
+class GerritsmaBeukelmanAddedResistance final : public AddedResistanceSource {
+ public:
+  explicit GerritsmaBeukelmanAddedResistance(std::shared_ptr<const StripSetup> s) : s_(std::move(s)) {}
+  std::string name() const override { return "gerritsma_beukelman"; }
+  double sigma_aw(double lambda_over_L) const override;
+
+ private:
+  std::shared_ptr<const StripSetup> s_;
+};
+
+// Length of entrance: from the FP aft to where the waterline half-breadth first reaches 99 %
+// of its largest value (the forward end of the parallel middle body).
+double entrance_length(const Hull& hull, double draft_m, double trim_m);
+
+}  // namespace propwave

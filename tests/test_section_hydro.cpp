@@ -1,0 +1,104 @@
+// Two-dimensional heave added mass and damping (strip theory's sections).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "propwave/core/constants.hpp"
+#include "propwave/seakeeping/section_hydro.hpp"
+
+using namespace propwave;
+
+namespace {
+constexpr double g = 9.80665, rho = 1000.0;
+
+HalfContour semicircle(double R, int n = 60) {
+  HalfContour c;
+  for (int k = 0; k <= n; ++k) {
+    const double t = -0.5 * pi + 0.5 * pi * k / n;  // keel (0, -R) to waterline (R, 0)
+    c.points.emplace_back(R * std::cos(t), R * std::sin(t));
+  }
+  c.points.front().x() = 0.0;
+  c.points.back().y() = 0.0;
+  return c;
+}
+}  // namespace
+
+// High-frequency limit: with phi = 0 on the free surface the half-immersed circle has half the
+// added mass of the circle in unbounded fluid, rho pi R^2 / 2 (Lewis 1929; exact). Frank's
+// method with 32 constant panels carries about 1 % discretisation error.
+TEST(SectionHydro, SemicircleInfiniteFrequencyAddedMassIsHalfTheCircle) {
+  const double R = 1.0, ref = 0.5 * rho * pi * R * R;
+  EXPECT_NEAR(frank_heave(semicircle(R), infinite_frequency, g, rho, 32).added_mass / ref, 1.0, 0.015);
+  EXPECT_NEAR(lewis_heave(lewis_form(R, R, 0.5 * pi * R * R), infinite_frequency, g, rho).added_mass / ref, 1.0, 1e-3);
+}
+
+// Ursell's (1949) multipole solution for the heaving semicircle, as evaluated by the Lewis
+// solver (a1 = a3 = 0 reduces Tasai's multipoles to Ursell's), against Frank's close-fit
+// method: two independent methods, 2 % on added mass and damping for 0.1 <= KR <= 1 and 5 %
+// at KR = 1.5, where Frank's damping starts to feel the irregular frequency above KR = 2. The values themselves agree with
+// the curves of Vugts (1968) / Faltinsen (1990, fig. 3.x) to plotting accuracy, e.g.
+// a/(rho pi R^2/2) = 0.60 and b/(rho omega pi R^2/2) = 0.40 at KR = 1.
+TEST(SectionHydro, FrankAgreesWithUrsellMultipolesForTheSemicircle) {
+  const double R = 0.5, ref = 0.5 * rho * pi * R * R;
+  const LewisForm circle = lewis_form(R, R, 0.5 * pi * R * R);
+  for (double KR : {0.1, 0.25, 0.5, 0.75, 1.0, 1.5}) {
+    const double w = std::sqrt(KR * g / R);
+    const HeaveRadiation f = frank_heave(semicircle(R), w, g, rho, 32);
+    const HeaveRadiation u = lewis_heave(circle, w, g, rho, 12);
+    const double tol = KR <= 1.0 ? 0.02 : 0.05;
+    EXPECT_NEAR(f.added_mass / u.added_mass, 1.0, tol) << "KR " << KR;
+    EXPECT_NEAR(f.damping / u.damping, 1.0, tol) << "KR " << KR;
+    if (KR == 1.0) {
+      EXPECT_NEAR(u.added_mass / ref, 0.60, 0.02);
+      EXPECT_NEAR(u.damping / (ref * w), 0.40, 0.02);
+    }
+  }
+}
+
+TEST(SectionHydro, FrankConvergesWithPanels) {
+  const double R = 1.0, w = std::sqrt(g / R);  // KR = 1
+  const HeaveRadiation u = lewis_heave(lewis_form(R, R, 0.5 * pi * R * R), w, g, rho, 14);
+  double prev = 1e9;
+  for (int n : {8, 16, 32, 64}) {
+    const double err = std::abs(frank_heave(semicircle(R), w, g, rho, n).added_mass / u.added_mass - 1.0);
+    EXPECT_LT(err, prev) << n << " panels";
+    prev = err;
+  }
+  EXPECT_LT(prev, 0.01);
+}
+
+// A Lewis form (B/2T = 1.25, sigma = 0.9): its infinite-frequency added mass is known in
+// closed form, rho pi M^2 ((1 + a1)^2 + 3 a3^2) / 2 (Lewis 1929); Tasai's multipoles reproduce
+// it, and Frank's method on the same contour agrees with Tasai at finite frequency.
+TEST(SectionHydro, LewisFormAgreesWithClosedFormAndWithFrank) {
+  const LewisForm f = lewis_form(1.25, 1.0, 0.9 * 2 * 1.25 * 1.0);
+  EXPECT_FALSE(f.adjusted);
+  EXPECT_NEAR(lewis_heave(f, infinite_frequency, g, rho).added_mass / lewis_infinite_frequency_added_mass(f, rho), 1.0, 1e-3);
+  const HalfContour c = lewis_contour(f, 121);
+  for (double Kb : {0.25, 0.5, 1.0}) {
+    const double w = std::sqrt(Kb * g / 1.25);
+    const HeaveRadiation a = frank_heave(c, w, g, rho, 32), b = lewis_heave(f, w, g, rho, 12);
+    EXPECT_NEAR(a.added_mass / b.added_mass, 1.0, 0.03) << "Kb " << Kb;
+    EXPECT_NEAR(a.damping / b.damping, 1.0, 0.04) << "Kb " << Kb;
+  }
+}
+
+TEST(SectionHydro, LewisFitReproducesBeamDraftAndArea) {
+  const LewisForm f = lewis_form(0.51, 0.34, 0.95 * 2 * 0.51 * 0.34);
+  EXPECT_NEAR(f.M * (1 + f.a1 + f.a3), 0.51, 1e-12);
+  EXPECT_NEAR(f.M * (1 - f.a1 + f.a3), 0.34, 1e-12);
+  // Area of the Lewis form: pi M^2 (1 - a1^2 - 3 a3^2) / 2 (both sides).
+  EXPECT_NEAR(0.5 * pi * f.M * f.M * (1 - f.a1 * f.a1 - 3 * f.a3 * f.a3), 0.95 * 2 * 0.51 * 0.34, 1e-9);
+  // An impossible fullness is moved into the valid range, and says so.
+  EXPECT_TRUE(lewis_form(0.51, 0.34, 0.2 * 2 * 0.51 * 0.34).adjusted);
+}
+
+TEST(SectionHydro, DampingIsPositiveAndVanishesAtHighFrequency) {
+  for (double KR : {0.05, 0.5, 1.0, 3.0, 6.0}) {
+    const HeaveRadiation u = lewis_heave(lewis_form(1.0, 1.0, 0.5 * pi), std::sqrt(KR * g), g, rho, 14);
+    EXPECT_GT(u.damping, 0.0) << KR;
+  }
+  EXPECT_LT(lewis_heave(lewis_form(1.0, 1.0, 0.5 * pi), std::sqrt(6.0 * g), g, rho, 14).damping /
+                lewis_heave(lewis_form(1.0, 1.0, 0.5 * pi), std::sqrt(0.5 * g), g, rho, 14).damping,
+            0.05);
+}
