@@ -65,6 +65,8 @@ Action add_run(CLI::App& app) {
                           io::render(io::transfer_function_table(cfg, grid, true), io::OutputFormat::csv));
     if (!cfg.reference_motions.empty())
       io::write_file_atomic(dir / "reference_motions.csv", io::read_text_file(cfg.reference_motions));
+    if (!cfg.reference_sigma_aw.empty())
+      io::write_file_atomic(dir / "reference_sigma_aw.csv", io::read_text_file(cfg.reference_sigma_aw));
     FigureOutcome figs;
     if (o->no_figures) figs.note = "Figures were not drawn (--no-figures).";
     else figs = make_figures(dir);

@@ -56,4 +56,4 @@ static void BM_StudyQuasiSteadyOneDegree(benchmark::State& st) {
 }
 BENCHMARK(BM_StudyQuasiSteadyOneDegree)->Unit(benchmark::kMillisecond);
 
-BENCHMARK_MAIN();
+

@@ -9,7 +9,7 @@ using namespace propwave::test;
 
 TEST(Cli, EveryCommandHasHelp) {
   TempDir d;
-  for (const std::string cmd : {"", "selfprop", "run", "verify"}) {
+  for (const std::string cmd : {"", "selfprop", "run", "verify", "hydrostatics", "rao"}) {
     const auto r = run_cli(cmd + " --help", d);
     EXPECT_EQ(r.rc, 0) << cmd;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << cmd << ": " << r.out;
@@ -128,4 +128,60 @@ TEST(Cli, VerifyPrintsTheHandWorkedExample) {
   EXPECT_NEAR(j[0]["R"].get<double>(), 0.4, 1e-12);
   EXPECT_NEAR(j[0]["U"].get<double>(), 2.0 * 0.004 / 1.5, 1e-12);
   EXPECT_EQ(j[0]["convergence"], "monotonic");
+}
+
+TEST(Cli, HydrostaticsOfTheKcsOffsets) {
+  TempDir d;
+  const auto r = run_cli("hydrostatics '" + (shared_dir() / "data/kcs/kcs.fix").string() +
+                             "' --lpp 230 --draft 10.8 --format json", d);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j[0]["volume_m3"].get<double>(), 51959, 5);
+  EXPECT_NEAR(j[0]["lcb_pct_from_midship"].get<double>(), -1.483, 0.005);
+  for (const std::string k : {"kb_m", "awp_m2", "lcf_from_ap_m", "bmt_m", "bml_m", "cb", "cm"})
+    EXPECT_TRUE(j[0].contains(k)) << k;
+}
+
+TEST(Cli, RaoPrintsTheDocumentedColumnsForTheStripTheoryCase) {
+  TempDir d;
+  const auto r = run_cli("rao '" + (example_dir() / "strip_theory.toml").string() +
+                             "' --lambda-over-L 0.6:2.0:0.05 --sigma-aw --format csv", d);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const std::string header = r.out.substr(0, r.out.find('\n'));
+  for (const std::string c : {"lambda_L", "omega_e", "heave_amp", "heave_phase", "pitch_amp", "pitch_phase",
+                              "prop_heave_amp", "sigma_aw", "sigma_aw_gerritsma_beukelman", "sigma_aw_liu_papanikolaou"})
+    EXPECT_NE(header.find(c), std::string::npos) << c;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 30);  // header + 29 wave lengths
+}
+
+TEST(Cli, RaoWritesAWamitFileTheCaseCanReadBack) {
+  TempDir d;
+  auto file = copy_example(d);
+  const auto out = d / "kcs.4";
+  const auto r = run_cli("rao '" + (d / "strip_theory.toml").string() + "' --lambda-over-L 0.9:1.4:0.05 --wamit-out '" +
+                             out.string() + "' --format csv", d);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  write_file(file, replace_once(read_file(file), "source = \"table\"\ntable = \"motions_source_aqwa.csv\"",
+                                "source = \"wamit\"\nfile = \"kcs.4\"\nulen_m = 7.2785"));
+  const auto back = run_cli("rao '" + file.string() + "' --lambda-over-L 1.0,1.15,1.3 --format csv", d);
+  ASSERT_EQ(back.rc, 0) << back.err;
+  EXPECT_NE(back.out.find("1.15,"), std::string::npos);
+}
+
+TEST(CliBadInput, StripTheoryWithoutAHull) {
+  TempDir d;
+  auto file = copy_example(d);
+  write_file(file, replace_once(read_file(file), "source = \"table\"", "source = \"strip_theory\""));
+  expect_exit_2("selfprop '" + file.string() + "'", {"paper.toml", "motions.source", "[hull]"}, d);
+}
+
+TEST(CliBadInput, UnknownHullFileType) {
+  TempDir d;
+  write_file(d / "hull.iges", "x");
+  expect_exit_2("hydrostatics '" + (d / "hull.iges").string() + "' --lpp 7 --draft 0.3", {"hull.iges", ".fix"}, d);
+}
+
+TEST(CliBadInput, BadLambdaRange) {
+  TempDir d;
+  expect_exit_2("rao '" + paper_case().string() + "' --lambda-over-L 2.0:1.0:0.1", {"--lambda-over-L", "STOP >= START"}, d);
 }

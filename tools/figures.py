@@ -78,22 +78,24 @@ def fig_motions(d, meta, outdir):
     pts = meta["motions"]["transfer_functions"]
     fig, axs = plt.subplots(2, 2, figsize=(10, 6.5), sharex=True)
     src = meta["motions"]["source"]
+    def shown(key, v):
+        # pitch lags drawn in [-pi/2, 3pi/2) so that the curve does not jump at +-pi
+        return v + 2 * math.pi if key == "pitch_phase" and v < -0.5 * math.pi else v
+
     for (ax, key, lab) in [(axs[0][0], "heave_amp", "heave $z_a/\\zeta_a$"),
                            (axs[0][1], "pitch_amp", "pitch $\\theta_a/(k\\zeta_a)$"),
                            (axs[1][0], "heave_phase", "heave lag $\\phi_h$ [rad]"),
                            (axs[1][1], "pitch_phase", "pitch lag $\\phi_p$ [rad]")]:
         if curve:
-            ax.plot([r["lambda_L"] for r in curve], [r[key] for r in curve], "b-", label=src)
-        ax.plot([r["lambda_L"] for r in pts], [r[key] for r in pts], "bo", label="study cases")
+            ax.plot([r["lambda_L"] for r in curve], [shown(key, r[key]) for r in curve], "b-", label=src)
+        ax.plot([r["lambda_L"] for r in pts], [shown(key, r[key]) for r in pts], "bo", label="study cases")
         if ref:
-            ax.plot([r["lambda_L"] for r in ref], [r[key] for r in ref], "rs", label="reference table")
+            ax.plot([r["lambda_L"] for r in ref], [shown(key, r[key]) for r in ref], "rs", label="reference table")
         ax.set_ylabel(lab)
         ax.grid(alpha=0.3)
     for ax in axs[1]:
         ax.set_xlabel("$\\lambda/L$")
     axs[0][0].legend(fontsize=8)
-    if curve and "sigma_aw" in curve[0]:
-        pass
     fig.suptitle(f"Heave and pitch in head waves (phases: lags behind the wave at the CG)")
     save(fig, outdir, "motions.png")
     if curve and "sigma_aw" in curve[0]:
@@ -102,6 +104,10 @@ def fig_motions(d, meta, outdir):
             ax.plot([r["lambda_L"] for r in curve], [r[key] for r in curve], label=key)
         sig = meta["resistance"]["sigma_aw"]
         ax.plot([r["lambda_L"] for r in sig], [r["sigma_aw"] for r in sig], "ko", label="used in the study")
+        ref_sig = os.path.join(d, "reference_sigma_aw.csv")
+        if os.path.exists(ref_sig):
+            rs = read_csv(ref_sig)
+            ax.plot([r["lambda_L"] for r in rs], [r["sigma_aw"] for r in rs], "rs", label="reference table")
         ax.set_xlabel("$\\lambda/L$")
         ax.set_ylabel("$\\sigma_{aw}$")
         ax.grid(alpha=0.3)

@@ -285,6 +285,8 @@ StudyConfig read_case_file(const std::filesystem::path& path,
   if (auto rep = root.opt_table("report")) {
     if (rep->has("reference_motions"))
       cfg.reference_motions = rep->existing_path("reference_motions", "a motion table (CSV) drawn beside the transfer functions");
+    if (rep->has("reference_sigma_aw"))
+      cfg.reference_sigma_aw = rep->existing_path("reference_sigma_aw", "a sigma_aw table (CSV) drawn beside the computed one");
     rep->finish();
   }
   root.finish();

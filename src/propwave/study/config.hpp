@@ -78,6 +78,7 @@ struct StudyConfig {
   std::shared_ptr<const StripSetup> strip;
   std::string hull_file;
   std::filesystem::path reference_motions;  // [report] reference_motions: a table drawn with the transfer functions
+  std::filesystem::path reference_sigma_aw; // [report] reference_sigma_aw: a sigma_aw table drawn with the computed one
   PhaseSign phase_sign = PhaseSign::lag;
   PitchPivot pivot = PitchPivot::propeller;
   bool orbital_inflow = false;

@@ -1,0 +1,23 @@
+// Strip-theory speed: transfer functions of the KCS over 50 wave lengths (target < 1 s, one core).
+//   ./build/release/bench/propwave_bench --benchmark_filter=Strip
+#include <benchmark/benchmark.h>
+
+#include "propwave/io/hull_io.hpp"
+#include "propwave/seakeeping/strip_theory.hpp"
+
+using namespace propwave;
+
+static void BM_StripTheoryKcsFiftyWaveLengths(benchmark::State& st) {
+  const Hull hull = io::read_station_csv(std::string(PROPWAVE_SOURCE_DIR) + "/examples/kcs_kp505/kcs_stations_model.csv", 230.0 / 31.6);
+  StripShip s;
+  s.lpp_m = 7.2785;
+  s.draft_m = 10.8 / 31.6;
+  s.lcg_from_midship_m = -0.0148 * 7.2785;
+  s.kyy_m = 0.25 * 7.2785;
+  s.displacement_m3 = 52030.0 / (31.6 * 31.6 * 31.6);
+  const StripModel m = make_strip_model(hull, s);
+  const Water w = fresh_water(15.0);
+  for (auto _ : st)
+    for (int i = 0; i < 50; ++i) benchmark::DoNotOptimize(head_sea_response(m, StripOptions{}, 0.5 + 1.5 * i / 49.0, 2.196, w));
+}
+BENCHMARK(BM_StripTheoryKcsFiftyWaveLengths)->Unit(benchmark::kMillisecond);
