@@ -20,3 +20,6 @@ set_target_properties(propwave_lib PROPERTIES OUTPUT_NAME propwave)
 # Complex arithmetic in the seakeeping kernels without the inf/NaN recovery of __muldc3 and
 # __divdc3 (several times faster; no infinite or NaN complex values occur there).
 target_compile_options(propwave_lib PRIVATE -fcx-limited-range)
+# The Biot-Savart loops carry '#pragma omp simd' (vectorisation only, no threads); without
+# errno from sqrt the loop can vectorise.
+target_compile_options(propwave_lib PRIVATE -fopenmp-simd -fno-math-errno)

@@ -1,0 +1,108 @@
+#pragma once
+// Propeller blade geometry from radial distributions (method.md step 6; docs/propeller.md).
+//
+// Blade frame: x along the shaft pointing forward, the key blade's reference line along +y
+// at zero spin, blades k = 0..Z-1 at angles 2 pi k / Z in the direction of rotation. A
+// right-handed propeller turns about +x (positive angles: from +y towards +z); a left-handed
+// one is its mirror image (y -> -y) turning about -x.
+//
+// Sections are cylindrical: on the cylinder of radius r the nose-tail line is a helix of
+// pitch P, the leading edge forward and ahead in the direction of rotation; the mid-chord
+// sits at the skew angle (positive skew back, against the rotation) and the rake (positive
+// aft). Camber (towards the suction side, forward) and thickness are laid off normal to the
+// nose-tail helix on the cylinder.
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "propwave/core/interp.hpp"
+#include "propwave/kinematics/propeller_motion.hpp"
+
+namespace propwave {
+
+enum class Meanline { naca_a08, parabolic, flat };
+enum class ThicknessForm { naca66_dtrc, parabolic, elliptic };
+std::string to_string(Meanline m);
+std::string to_string(ThicknessForm t);
+
+struct RadialSection {
+  double r_R = 0;
+  double c_D = 0;       // chord / D
+  double P_D = 0;       // pitch / D
+  double skew_deg = 0;  // + back (against the rotation)
+  double rake_D = 0;    // + aft
+  double t0_c = 0;      // max thickness / chord
+  double f0_c = 0;      // max camber / chord
+};
+
+// Meanline shape f/f0 and slope d(f/f0)/d(x/c); thickness shape t/t0; x/c from the LE.
+double meanline_shape(Meanline m, double x);
+double meanline_slope(Meanline m, double x);
+double thickness_shape(ThicknessForm t, double x);
+
+class PropellerGeometry {
+ public:
+  PropellerGeometry() = default;
+  // Sections in increasing r/R from the root (r/R >= hub ratio) to the tip (r/R = 1).
+  PropellerGeometry(std::string name, int blades, double diameter_m, double hub_ratio,
+                    RotationSense sense, std::vector<RadialSection> sections, Meanline meanline,
+                    ThicknessForm thickness);
+
+  const std::string& name() const { return name_; }
+  int blades() const { return Z_; }
+  double diameter() const { return D_; }
+  double radius() const { return 0.5 * D_; }
+  double hub_ratio() const { return hub_; }
+  double hub_radius() const { return hub_ * 0.5 * D_; }
+  RotationSense sense() const { return sense_; }
+  Meanline meanline() const { return meanline_; }
+  ThicknessForm thickness() const { return thickness_; }
+  const std::vector<RadialSection>& sections() const { return sections_; }
+
+  // Interpolated distributions at r/R (monotone cubic).
+  double chord(double r_R) const { return c_(r_R) * D_; }
+  double pitch(double r_R) const { return p_(r_R) * D_; }
+  double skew_rad(double r_R) const;
+  double rake(double r_R) const { return k_(r_R) * D_; }
+  double t0_c(double r_R) const { return std::max(0.0, t_(r_R)); }
+  double f0_c(double r_R) const { return f_(r_R); }
+  double pitch_ratio_07() const { return p_(0.7); }
+  double expanded_area_ratio() const;  // A_E / A_0 = Z int c dr / (pi R^2)
+
+  // A point of the key blade (blade frame, spin 0): radius r/R, chord fraction s (0 at the
+  // leading edge, 1 at the trailing edge), offset 'normal' from the nose-tail helix towards the
+  // suction side (m). For blade k the point is turned by 2 pi k / Z.
+  Eigen::Vector3d point(double r_R, double s, double normal, int blade = 0) const;
+  // Camber surface point and unit normal (towards the suction side).
+  Eigen::Vector3d camber_point(double r_R, double s, int blade = 0) const;
+  Eigen::Vector3d camber_normal(double r_R, double s, int blade = 0) const;
+
+  // A copy with the pitch and camber distributions scaled (calibration).
+  PropellerGeometry scaled(double pitch_factor, double camber_factor) const;
+
+ private:
+  Eigen::Vector3d cylindrical(double x, double r, double theta, int blade) const;
+  std::string name_;
+  int Z_ = 0;
+  double D_ = 0, hub_ = 0;
+  RotationSense sense_ = RotationSense::right_handed;
+  std::vector<RadialSection> sections_;
+  Meanline meanline_ = Meanline::naca_a08;
+  ThicknessForm thickness_ = ThicknessForm::naca66_dtrc;
+  Interpolant1D c_, p_, s_, k_, t_, f_;
+};
+
+// Wageningen B-series blade (Z >= 4): outline, thickness and rake from the published definition
+// (Kuiper 1992, "The Wageningen Propeller Series", MARIN 92-001; table in
+// ../shared/data/propellers/wageningen_b_outline.csv given as 'outline'): c/D = ccon (AE/A0)/Z,
+// t/D = Ar - Z Br, rake 15 deg aft, skew from the outline's generator-line offset, constant
+// pitch. Sections: flat face with a parabolic back, represented by a parabolic meanline with
+// f0 = t0/2 and a parabolic thickness form.
+struct BSeriesOutlineRow {
+  double r_R, ccon, ac, bc, Ar, Br;
+};
+PropellerGeometry wageningen_b(const std::vector<BSeriesOutlineRow>& outline, int blades,
+                               double area_ratio, double pitch_ratio, double diameter_m,
+                               double hub_ratio, RotationSense sense, const std::string& name);
+
+}  // namespace propwave

@@ -1,0 +1,111 @@
+#include "propwave/propeller/vlm/lattice.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "propwave/core/constants.hpp"
+#include "propwave/core/error.hpp"
+
+namespace propwave::vlm {
+
+double section_drag_coefficient(double re, double t_c) {
+  re = std::max(re, 1e5);
+  // ITTC 1978 performance prediction method (7.5-02-03-01.4, sec. 2.4.2): propeller blade
+  // section drag C_D = 2 (1 + 2 t/c) (0.044 / Re^(1/6) - 5 / Re^(2/3)).
+  return 2.0 * (1.0 + 2.0 * t_c) * (0.044 / std::pow(re, 1.0 / 6.0) - 5.0 / std::pow(re, 2.0 / 3.0));
+}
+
+Lattice build_lattice(const PropellerGeometry& g, const VlmSettings& s) {
+  if (s.radial < 3 || s.chordwise < 2)
+    throw InputError("vlm", "radial_panels, chordwise_panels", std::to_string(s.radial) + ", " + std::to_string(s.chordwise),
+                     "at least 3 radial and 2 chordwise panels");
+  Lattice L;
+  L.Z = g.blades();
+  L.N = s.radial;
+  L.M = s.chordwise;
+  L.R = g.radius();
+  L.D = g.diameter();
+  L.r_hub = g.hub_radius();
+  L.spin_sign = g.sense() == RotationSense::right_handed ? 1.0 : -1.0;
+  const double h = g.hub_ratio();
+  std::vector<double> rn(static_cast<std::size_t>(L.N) + 1), sn(static_cast<std::size_t>(L.M) + 1);
+  // Cosine spacing blended half-and-half with uniform spacing: finer at the root and the tip,
+  // without strips thinner than the vortex core; the tip vortex sits a quarter of the last
+  // strip inside the tip (Kerwin's inset for chords that vanish at the tip).
+  const double beta = 0.5;
+  for (int j = 0; j <= L.N; ++j) {
+    const double u = static_cast<double>(j) / L.N;
+    rn[static_cast<std::size_t>(j)] = (1.0 - beta) * u + beta * 0.5 * (1.0 - std::cos(pi * u));
+  }
+  const double last = rn[static_cast<std::size_t>(L.N)] - rn[static_cast<std::size_t>(L.N) - 1];
+  for (auto& r : rn) r = h + (1.0 - h) * r / (1.0 + 0.25 * last) ;
+  for (int i = 0; i <= L.M; ++i) sn[static_cast<std::size_t>(i)] = 0.5 * (1.0 - std::cos(pi * i / L.M));
+  // Chordwise layout of Lan (1974), "A quasi-vortex-lattice method in thin wing theory",
+  // J. Aircraft 11(9), as used in propeller lattices (Kerwin & Lee 1978): spanwise vortices at
+  // s_k = (1 - cos((2k - 1) pi / 2M)) / 2, control points at s_k = (1 - cos(k pi / M)) / 2,
+  // k = 1..M; the last control point lies on the trailing edge, where the wake starts. It gives
+  // the exact two-dimensional lift and moment of thin sections for any camber.
+  std::vector<double> edge(static_cast<std::size_t>(L.M) + 1), cps(static_cast<std::size_t>(L.M));
+  for (int k = 1; k <= L.M; ++k) {
+    edge[static_cast<std::size_t>(k) - 1] = 0.5 * (1.0 - std::cos((2.0 * k - 1.0) * pi / (2.0 * L.M)));
+    cps[static_cast<std::size_t>(k) - 1] = 0.5 * (1.0 - std::cos(k * pi / L.M));
+  }
+  edge[static_cast<std::size_t>(L.M)] = 1.0;
+  (void)sn;
+  for (int j = 0; j <= L.N; ++j) L.node_pitch.push_back(g.pitch(rn[static_cast<std::size_t>(j)]));
+  for (int j = 0; j < L.N; ++j) {
+    const double r0 = rn[static_cast<std::size_t>(j)], r1 = rn[static_cast<std::size_t>(j) + 1], rm = 0.5 * (r0 + r1);
+    L.r_mid.push_back(rm * L.R);
+    L.dr.push_back((r1 - r0) * L.R);
+    L.chord.push_back(g.chord(rm));
+    L.t_c.push_back(g.t0_c(rm));
+  }
+  const std::size_t nr = static_cast<std::size_t>(L.rings());
+  L.ring.resize(nr);
+  L.cp.resize(nr);
+  L.normal.resize(nr);
+  L.area.resize(nr);
+  L.te.assign(static_cast<std::size_t>(L.Z), std::vector<Eigen::Vector3d>(static_cast<std::size_t>(L.N) + 1));
+  for (int b = 0; b < L.Z; ++b) {
+    for (int j = 0; j <= L.N; ++j) L.te[static_cast<std::size_t>(b)][static_cast<std::size_t>(j)] = g.camber_point(rn[static_cast<std::size_t>(j)], edge[static_cast<std::size_t>(L.M)], b);
+    for (int j = 0; j < L.N; ++j) {
+      const double r0 = rn[static_cast<std::size_t>(j)], r1 = rn[static_cast<std::size_t>(j) + 1], rm = 0.5 * (r0 + r1);
+      for (int i = 0; i < L.M; ++i) {
+        const auto k = static_cast<std::size_t>(L.index(b, j, i));
+        const double e0 = edge[static_cast<std::size_t>(i)], e1 = edge[static_cast<std::size_t>(i) + 1];
+        L.ring[k] = {g.camber_point(r0, e0, b), g.camber_point(r1, e0, b), g.camber_point(r1, e1, b), g.camber_point(r0, e1, b)};
+        L.cp[k] = g.camber_point(rm, cps[static_cast<std::size_t>(i)], b);
+        L.normal[k] = g.camber_normal(rm, cps[static_cast<std::size_t>(i)], b);
+        const auto& q = L.ring[k];
+        L.area[k] = 0.5 * ((q[2] - q[0]).cross(q[3] - q[1])).norm();
+        if (s.thickness) {
+          const double sa = sn[static_cast<std::size_t>(i)], sb = sn[static_cast<std::size_t>(i) + 1];
+          const double c = g.chord(rm), t0 = g.t0_c(rm) * c;
+          const double dt = t0 * (thickness_shape(g.thickness(), sb) - thickness_shape(g.thickness(), sa));
+          L.src_pos.push_back(g.camber_point(rm, 0.5 * (sa + sb), b));
+          L.src_q_per_speed.push_back(dt * (r1 - r0) * L.R);
+          L.src_strip.push_back(j);
+        }
+      }
+    }
+  }
+  // Core radius: the setting, but never more than a fifth of the distance from a control point
+  // to the vortices of its own ring (the core must not blur the lattice itself).
+  double dmin = 1e300;
+  for (int k = 0; k < L.rings_per_blade(); ++k) {
+    const auto& q = L.ring[static_cast<std::size_t>(k)];
+    for (int e = 0; e < 4; ++e) {
+      // The trailing-edge ring's control point lies on its trailing segment, which the wake's
+      // first segment cancels: that pair has no net vorticity and does not count.
+      if (e == 2 && k % L.M == L.M - 1) continue;
+      const Eigen::Vector3d a = q[static_cast<std::size_t>(e)], d = q[static_cast<std::size_t>((e + 1) % 4)] - a;
+      const double t = std::clamp((L.cp[static_cast<std::size_t>(k)] - a).dot(d) / std::max(d.squaredNorm(), 1e-300), 0.0, 1.0);
+      const double dist = (a + t * d - L.cp[static_cast<std::size_t>(k)]).norm();
+      if (dist > 1e-9 * L.D) dmin = std::min(dmin, dist);
+    }
+  }
+  L.core = std::min(s.core * L.D, 0.2 * dmin);
+  return L;
+}
+
+}  // namespace propwave::vlm

@@ -1,0 +1,61 @@
+#pragma once
+// The vortex lattice on the blades' camber surfaces (docs/models.md, "Vortex lattice").
+// Radial nodes half-cosine-spaced from the hub to the tip (finer at the tip, the tip vortex a
+// quarter strip inside the tip), chordwise panel edges cosine-spaced from
+// the leading to the trailing edge; each panel carries a vortex ring whose leading segment
+// lies at the panel's quarter chord and whose control point sits at its three-quarter chord
+// (the classical 1/4-3/4 rule); the last ring ends a quarter panel behind the trailing edge,
+// where the wake starts (Kutta condition). Thickness: point sources at the panel centres,
+// strength V(r) dt dr (the thin-wing source sheet sigma = V dt/ds lumped per panel).
+#include <Eigen/Core>
+#include <array>
+#include <string>
+#include <vector>
+
+#include "propwave/propeller/geometry.hpp"
+
+namespace propwave::vlm {
+
+struct VlmSettings {
+  int radial = 12;                // spanwise strips
+  int chordwise = 6;              // chordwise rings
+  double core = 0.002;            // vortex core radius / D (capped by the lattice spacing)
+  bool thickness = true;          // source lattice for the blade thickness
+  bool viscous = true;            // section drag from the friction line
+  std::string wake_alignment = "momentum";  // "inflow" or "momentum" (inflow + mean induced axial velocity)
+  double wake_revolutions = 8.0;  // wake length kept behind the blades
+  int near_rows = 36;             // wake rows kept at full time resolution
+  int rows_per_level = 12;        // rows kept at each coarser level (2, 4, 8, ... steps per row)
+  int far_update_every = 1;       // far-wake velocities recomputed every k steps (levels >= 2)
+  double steady_wake_step_deg = 7.5;
+  int steady_iterations = 4;      // momentum-wake iterations in the steady mode
+};
+
+struct Lattice {
+  int Z = 0, N = 0, M = 0;
+  double R = 0, r_hub = 0, D = 0;
+  double core = 0;  // vortex core radius [m]: the setting, capped at a fifth of the closest
+                    // control-point-to-vortex distance of the lattice
+  double spin_sign = 1.0;  // +1: turns about +x (right-handed)
+  // Ring (blade b, strip j, chordwise i): index ((b * N) + j) * M + i. Blade frame.
+  std::vector<std::array<Eigen::Vector3d, 4>> ring;  // A lead j, B lead j+1, C trail j+1, D trail j
+  std::vector<Eigen::Vector3d> cp, normal;
+  std::vector<double> area;
+  std::vector<std::vector<Eigen::Vector3d>> te;      // per blade, N + 1 trailing-edge nodes (wake start)
+  std::vector<double> r_mid, dr, chord, t_c;         // per strip
+  std::vector<double> node_pitch;                    // geometric pitch at the radial nodes [m]
+  std::vector<Eigen::Vector3d> src_pos;              // thickness sources, all blades
+  std::vector<double> src_q_per_speed;               // volume flux per unit section speed
+  std::vector<int> src_strip;
+  int index(int b, int j, int i) const { return (b * N + j) * M + i; }
+  int rings() const { return Z * N * M; }
+  int rings_per_blade() const { return N * M; }
+};
+
+Lattice build_lattice(const PropellerGeometry& g, const VlmSettings& s);
+
+// Section drag coefficient from the ITTC 1957 friction line with a thickness form factor:
+// C_D = 2 C_F (1 + 2 t/c), C_F = 0.075 / (log10 Re - 2)^2, Re >= 1e5.
+double section_drag_coefficient(double reynolds, double t_c);
+
+}  // namespace propwave::vlm

@@ -1,0 +1,233 @@
+#include "propwave/propeller/vlm/steady.hpp"
+
+#include <Eigen/Dense>
+#include <cmath>
+
+#include "propwave/core/constants.hpp"
+#include "propwave/core/error.hpp"
+#include "propwave/propeller/vlm/biot_savart.hpp"
+
+namespace propwave::vlm {
+
+double wake_induced_axial(double u0, double d, double R) { return u0 * (1.0 + d / std::sqrt(d * d + R * R)); }
+
+double momentum_u0(double T, double VA, double R, double rho) {
+  const double CT = T / (0.5 * rho * pi * R * R * VA * VA);
+  if (!(CT > -1.0)) return 0.0;
+  return 0.5 * VA * (std::sqrt(1.0 + CT) - 1.0);
+}
+
+namespace {
+
+Eigen::Vector3d rotate_x(const Eigen::Vector3d& p, double a) {
+  const double c = std::cos(a), s = std::sin(a);
+  return {p.x(), c * p.y() - s * p.z(), s * p.y() + c * p.z()};
+}
+
+// A trailing line from the trailing-edge node p0 (blade frame) into the frozen wake.
+std::vector<Eigen::Vector3d> wake_leg(const Lattice& L, const VlmSettings& s, const Eigen::Vector3d& p0,
+                                      double VA, double n, double u0, double ut0) {
+  const double omega = two_pi * n, dpsi = s.steady_wake_step_deg * pi / 180.0, dt = dpsi / omega;
+  const int steps = static_cast<int>(std::ceil(s.wake_revolutions * 360.0 / s.steady_wake_step_deg));
+  std::vector<Eigen::Vector3d> pts{p0};
+  const double r = std::hypot(p0.y(), p0.z());
+  double x = p0.x(), angle = 0;
+  for (int k = 1; k <= steps; ++k) {
+    // Convection over the step with the inflow plus the mean induced velocities: axial u_a and
+    // swirl u_t, both growing from their disc values to twice that far behind.
+    const bool aligned = s.wake_alignment != "inflow";
+    const double grow = aligned ? 1.0 + (-x) / std::sqrt(x * x + L.R * L.R) : 0.0;
+    x -= (VA + u0 * grow) * dt;
+    angle += (omega - (r > 0 ? ut0 * grow / r : 0.0)) * dt;
+    const Eigen::Vector3d turned = rotate_x(p0, -L.spin_sign * angle);
+    pts.push_back(Eigen::Vector3d(x, turned.y(), turned.z()));
+  }
+  return pts;
+}
+
+struct Loads {
+  Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
+  Eigen::Vector3d force_visc = Eigen::Vector3d::Zero(), moment_visc = Eigen::Vector3d::Zero();
+};
+
+}  // namespace
+
+SteadyResult solve_steady(const Lattice& L, const VlmSettings& s, const OperatingCondition& op) {
+  const double VA = op.advance_speed_mps, n = op.n_rps, rho = op.density_kgpm3;
+  if (!(n > 0) || !(VA >= 0)) throw InputError("vlm", "operating point", "V_A " + std::to_string(VA) + ", n " + std::to_string(n), "n > 0 and V_A >= 0");
+  const int NM = L.rings_per_blade();
+  const double delta = L.core, omega = two_pi * n;
+  const Eigen::Vector3d w_vec(L.spin_sign * omega, 0, 0);
+  // Inflow relative to the rotating blade, and the thickness sources' velocities.
+  auto relative_inflow = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d { return Eigen::Vector3d(-VA, 0, 0) - w_vec.cross(p); };
+  // Thickness: the other blades' source lattices (blockage). A blade's own source sheet
+  // induces no normal velocity on its camber surface in the thin-wing limit, and lumped
+  // point sources close to the control points would only add discretisation noise.
+  const std::size_t own = L.src_pos.size() / static_cast<std::size_t>(L.Z);
+  auto source_field = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d {
+    Eigen::Vector3d v = Eigen::Vector3d::Zero();
+    for (std::size_t q = own; q < L.src_pos.size(); ++q) {
+      const double r = L.r_mid[static_cast<std::size_t>(L.src_strip[q])];
+      v += source_velocity(L.src_pos[q], std::hypot(VA, omega * r) * L.src_q_per_speed[q], p, delta);
+    }
+    return v;
+  };
+  std::vector<Eigen::Vector3d> vsrc(static_cast<std::size_t>(NM), Eigen::Vector3d::Zero());
+  for (int k = 0; k < NM; ++k) vsrc[static_cast<std::size_t>(k)] = source_field(L.cp[static_cast<std::size_t>(k)]);
+  // Bound influence (all blades, same strengths by symmetry): velocity vectors per unit ring strength.
+  std::vector<Eigen::Vector3d> Vb(static_cast<std::size_t>(NM * NM), Eigen::Vector3d::Zero());
+  for (int k = 0; k < NM; ++k)
+    for (int b = 0; b < L.Z; ++b)
+      for (int m = 0; m < NM; ++m) {
+        const auto& q = L.ring[static_cast<std::size_t>(b * NM + m)];
+        Eigen::Vector3d v = Eigen::Vector3d::Zero();
+        for (int e = 0; e < 4; ++e) v += segment_velocity(q[static_cast<std::size_t>(e)], q[static_cast<std::size_t>((e + 1) % 4)], L.cp[static_cast<std::size_t>(k)], delta);
+        Vb[static_cast<std::size_t>(k * NM + m)] += v;
+      }
+  SteadyResult res;
+  res.J = VA / (n * L.D);
+  // Axial induced velocity at the disc on each trailing line (zero before the first solution).
+  // Start from the blades' geometric pitch (n P(r) - V_A), so that the first frozen wake leaves
+  // along the blade surface instead of crossing the next blade at low J.
+  std::vector<double> u_node(static_cast<std::size_t>(L.N) + 1, 0.0), ut_node(static_cast<std::size_t>(L.N) + 1, 0.0);
+  if (s.wake_alignment != "inflow")
+    for (int j = 0; j <= L.N; ++j) {
+      u_node[static_cast<std::size_t>(j)] = std::max(0.0, n * L.node_pitch[static_cast<std::size_t>(j)] - VA);
+    }
+  Eigen::VectorXd gamma = Eigen::VectorXd::Zero(NM);
+  const int iterations = s.wake_alignment == "inflow" ? 1 : std::max(1, s.steady_iterations);
+  for (int it = 0; it < iterations; ++it) {
+    // Wake: per strip, +leg(j+1) - leg(j) with the strip's trailing-edge circulation, all blades.
+    std::vector<Eigen::Vector3d> Vw(static_cast<std::size_t>(NM * L.N), Eigen::Vector3d::Zero());
+    std::vector<std::vector<SegmentSet>> legs_all(static_cast<std::size_t>(L.Z));
+    for (int b = 0; b < L.Z; ++b) {
+      auto& legs = legs_all[static_cast<std::size_t>(b)];
+      legs.resize(static_cast<std::size_t>(L.N) + 1);
+      for (int j = 0; j <= L.N; ++j) {
+        const auto pts = wake_leg(L, s, L.te[static_cast<std::size_t>(b)][static_cast<std::size_t>(j)], VA, n,
+                                  u_node[static_cast<std::size_t>(j)], ut_node[static_cast<std::size_t>(j)]);
+        for (std::size_t p = 0; p + 1 < pts.size(); ++p) legs[static_cast<std::size_t>(j)].add(pts[p], pts[p + 1], 1.0);
+      }
+      for (int k = 0; k < NM; ++k) {
+        std::vector<Eigen::Vector3d> vl(static_cast<std::size_t>(L.N) + 1);
+        for (int j = 0; j <= L.N; ++j) vl[static_cast<std::size_t>(j)] = induced_velocity(legs[static_cast<std::size_t>(j)], L.cp[static_cast<std::size_t>(k)], delta);
+        for (int j = 0; j < L.N; ++j) {
+          // The wake sheet starts with a spanwise segment that cancels the trailing-edge ring's
+          // trailing segment (C -> D): add D -> C, then the two legs.
+          const auto& te = L.te[static_cast<std::size_t>(b)];
+          Vw[static_cast<std::size_t>(k * L.N + j)] +=
+              vl[static_cast<std::size_t>(j) + 1] - vl[static_cast<std::size_t>(j)] +
+              segment_velocity(te[static_cast<std::size_t>(j)], te[static_cast<std::size_t>(j) + 1], L.cp[static_cast<std::size_t>(k)], delta);
+        }
+      }
+    }
+    Eigen::MatrixXd A(NM, NM);
+    Eigen::VectorXd rhs(NM);
+    for (int k = 0; k < NM; ++k) {
+      const Eigen::Vector3d& nk = L.normal[static_cast<std::size_t>(k)];
+      for (int m = 0; m < NM; ++m) {
+        Eigen::Vector3d v = Vb[static_cast<std::size_t>(k * NM + m)];
+        if (m % L.M == L.M - 1) v += Vw[static_cast<std::size_t>(k * L.N + m / L.M)];
+        A(k, m) = v.dot(nk);
+      }
+      rhs(k) = -(relative_inflow(L.cp[static_cast<std::size_t>(k)]) + vsrc[static_cast<std::size_t>(k)]).dot(nk);
+    }
+    gamma = A.partialPivLu().solve(rhs);
+    // Kutta-Joukowski forces on the key blade's bound segments, with the velocity at each
+    // segment's midpoint (the regularised kernel gives a segment no velocity on itself).
+    Loads loads;
+    std::vector<Eigen::Vector3d> V(static_cast<std::size_t>(NM));  // at the control points (drag)
+    auto velocity_at = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d {
+      Eigen::Vector3d v = relative_inflow(p) + source_field(p);
+      for (int b = 0; b < L.Z; ++b)
+        for (int m = 0; m < NM; ++m) {
+          const auto& q = L.ring[static_cast<std::size_t>(b * NM + m)];
+          Eigen::Vector3d u = Eigen::Vector3d::Zero();
+          for (int e = 0; e < 4; ++e) u += segment_velocity(q[static_cast<std::size_t>(e)], q[static_cast<std::size_t>((e + 1) % 4)], p, delta);
+          v += u * gamma(m);
+        }
+      for (int b = 0; b < L.Z; ++b) {
+        const auto& te = L.te[static_cast<std::size_t>(b)];
+        for (int j = 0; j < L.N; ++j) {
+          const double g = gamma(j * L.M + L.M - 1);
+          v += g * (induced_velocity(legs_all[static_cast<std::size_t>(b)][static_cast<std::size_t>(j) + 1], p, delta) -
+                    induced_velocity(legs_all[static_cast<std::size_t>(b)][static_cast<std::size_t>(j)], p, delta) +
+                    segment_velocity(te[static_cast<std::size_t>(j)], te[static_cast<std::size_t>(j) + 1], p, delta));
+        }
+      }
+      return v;
+    };
+    for (int j = 0; j < L.N; ++j)
+      for (int i = 0; i < L.M; ++i) {
+        const int k = j * L.M + i;
+        const auto& q = L.ring[static_cast<std::size_t>(k)];
+        // Spanwise segment at the ring's leading edge: net strength gamma_i - gamma_{i-1}.
+        const double g_span = gamma(k) - (i > 0 ? gamma(k - 1) : 0.0);
+        const Eigen::Vector3d dl = q[1] - q[0], mid = 0.5 * (q[0] + q[1]);
+        const Eigen::Vector3d F = rho * g_span * velocity_at(mid).cross(dl);
+        loads.force += F;
+        loads.moment += mid.cross(F);
+        // Chordwise segment on the strip's outer side: net strength gamma_j - gamma_{j+1}.
+        const double g_side = gamma(k) - (j + 1 < L.N ? gamma(k + L.M) : 0.0);
+        const Eigen::Vector3d dls = q[2] - q[1], mids = 0.5 * (q[1] + q[2]);
+        const Eigen::Vector3d Fs = rho * g_side * velocity_at(mids).cross(dls);
+        loads.force += Fs;
+        loads.moment += mids.cross(Fs);
+        if (i == L.M / 2) V[static_cast<std::size_t>(k)] = velocity_at(L.cp[static_cast<std::size_t>(k)]);
+      }
+    if (s.viscous) {
+      for (int j = 0; j < L.N; ++j) {
+        const int k = j * L.M + L.M / 2;
+        const Eigen::Vector3d v = V[static_cast<std::size_t>(k)];
+        const double c = L.chord[static_cast<std::size_t>(j)], Vm = v.norm();
+        const double cd = section_drag_coefficient(Vm * c / op.kinematic_viscosity_m2ps, L.t_c[static_cast<std::size_t>(j)]);
+        const Eigen::Vector3d F = 0.5 * rho * Vm * cd * c * L.dr[static_cast<std::size_t>(j)] * v;  // along the relative flow
+        loads.force_visc += F;
+        loads.moment_visc += L.cp[static_cast<std::size_t>(k)].cross(F);
+      }
+    }
+    const double Z = L.Z;
+    const double T = Z * (loads.force.x() + loads.force_visc.x());
+    const double Q = -L.spin_sign * Z * (loads.moment.x() + loads.moment_visc.x());
+    const double kt = rho * n * n * std::pow(L.D, 4), kq = kt * L.D;
+    res.thrust_N = T;
+    res.torque_Nm = Q;
+    res.KT = T / kt;
+    res.KQ = Q / kq;
+    res.KT_viscous = Z * loads.force_visc.x() / kt;
+    res.KQ_viscous = -L.spin_sign * Z * loads.moment_visc.x() / kq;
+    // Wake alignment: the circumferential mean induced velocities of the current circulation
+    // at each radius (lifting-line relations, e.g. Kerwin & Hadler 2010, ch. 4):
+    // tangential u_t = Z Gamma / (4 pi r) at the disc, axial from the velocity triangle,
+    // u_a (V_A + u_a) = u_t (omega r - u_t); trailing lines take the mean of their strips,
+    // the tip line half of the outermost strip's; under-relaxed by one half.
+    std::vector<double> ua(static_cast<std::size_t>(L.N)), uts(static_cast<std::size_t>(L.N));
+    double u_mean = 0, r_sum = 0;
+    for (int j = 0; j < L.N; ++j) {
+      const double r = L.r_mid[static_cast<std::size_t>(j)];
+      const double ut = L.Z * gamma(j * L.M + L.M - 1) / (4.0 * pi * r);
+      const double rhs2 = std::max(0.0, ut * (omega * r - ut));
+      ua[static_cast<std::size_t>(j)] = 0.5 * (-VA + std::sqrt(VA * VA + 4.0 * rhs2));
+      uts[static_cast<std::size_t>(j)] = ut;
+      u_mean += ua[static_cast<std::size_t>(j)] * r * L.dr[static_cast<std::size_t>(j)];
+      r_sum += r * L.dr[static_cast<std::size_t>(j)];
+    }
+    res.u0_mps = r_sum > 0 ? u_mean / r_sum : 0.0;
+    auto node_value = [&](const std::vector<double>& strip, int j) {
+      if (j == 0) return strip.front();
+      if (j == L.N) return 0.5 * strip.back();
+      return 0.5 * (strip[static_cast<std::size_t>(j) - 1] + strip[static_cast<std::size_t>(j)]);
+    };
+    for (int j = 0; j <= L.N; ++j) {
+      u_node[static_cast<std::size_t>(j)] = 0.5 * (u_node[static_cast<std::size_t>(j)] + node_value(ua, j));
+      ut_node[static_cast<std::size_t>(j)] = 0.5 * (ut_node[static_cast<std::size_t>(j)] + node_value(uts, j));
+    }
+  }
+  if (!std::isfinite(res.KT) || !std::isfinite(res.KQ)) throw NumericalError("vlm steady: non-finite forces");
+  res.eta0 = res.J * res.KT / (two_pi * res.KQ);
+  res.gamma.assign(gamma.data(), gamma.data() + NM);
+  for (int j = 0; j < L.N; ++j) res.strip_circulation.push_back(gamma(j * L.M + L.M - 1));
+  return res;
+}
+
+}  // namespace propwave::vlm

@@ -1,0 +1,36 @@
+#pragma once
+// Steady open water by the vortex lattice: uniform axial inflow, the blades identical, the
+// problem steady in the blade frame. The wake is frozen: helical trailing lines from the
+// trailing-edge nodes, pitched by the inflow plus (wake_alignment = "momentum") the
+// actuator-disc axial induced velocity u(d) = u0 (1 + d / sqrt(d^2 + R^2)) at a distance d
+// behind the disc, u0 from the current thrust by momentum theory (iterated); no contraction.
+#include <vector>
+
+#include "propwave/propeller/vlm/lattice.hpp"
+
+namespace propwave::vlm {
+
+struct OperatingCondition {
+  double advance_speed_mps = 0;  // V_A
+  double n_rps = 0;
+  double density_kgpm3 = 1000;
+  double kinematic_viscosity_m2ps = 1.14e-6;
+};
+
+struct SteadyResult {
+  double J = 0, KT = 0, KQ = 0, eta0 = 0;
+  double thrust_N = 0, torque_Nm = 0;
+  double KT_viscous = 0, KQ_viscous = 0;  // the friction-line part (included above)
+  double u0_mps = 0;                       // axial induced velocity at the disc used for the wake
+  std::vector<double> gamma;               // key-blade ring strengths, (j, i) order
+  std::vector<double> strip_circulation;   // circulation of each strip (trailing-edge ring)
+};
+
+// Axial induced velocity of the wake model at a distance d behind the disc.
+double wake_induced_axial(double u0, double d, double R);
+// u0 = (V_A / 2) (sqrt(1 + C_T) - 1), C_T = T / (rho/2 pi R^2 V_A^2) (actuator disc).
+double momentum_u0(double thrust, double VA, double R, double rho);
+
+SteadyResult solve_steady(const Lattice& L, const VlmSettings& s, const OperatingCondition& op);
+
+}  // namespace propwave::vlm
