@@ -16,6 +16,8 @@ Action add_run(CLI::App& app);
 Action add_verify(CLI::App& app);
 Action add_hydrostatics(CLI::App& app);
 Action add_rao(CLI::App& app);
+Action add_geometry(CLI::App& app);
+Action add_openwater(CLI::App& app);
 
 // Shared option: --format table|csv|json.
 void add_format_option(CLI::App& cmd, std::string& format);

@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
   reg(propwave::app::add_verify);
   reg(propwave::app::add_hydrostatics);
   reg(propwave::app::add_rao);
+  reg(propwave::app::add_geometry);
+  reg(propwave::app::add_openwater);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -70,7 +70,7 @@ TEST(Pipeline, MotionAmplitudesFollowMethodStep5) {
 
 TEST(QuasiSteady, WithoutMotionReproducesTheOpenWaterPoint) {
   const auto wc = evaluate_wave_case(paper(), 1.15, 1.0 / 60.0);
-  const auto solver = make_solver("quasi-steady", Settings("t"));
+  const auto solver = make_solver("quasi-steady", Settings("t"), paper().propeller);
   const CaseResult r = run_case(paper(), wc, {"x", 0, MotionConfig::none}, *solver);
   EXPECT_NEAR(r.summary.KT_mean, wc.operating.KT, 1e-12);
   EXPECT_NEAR(r.summary.KQ_mean, wc.operating.KQ, 1e-12);
@@ -97,7 +97,7 @@ TEST(QuasiSteady, PitchOnlyTiltsTheAxialInflowByCosTheta) {
 
 TEST(QuasiSteady, PureHeaveIsCrossflowAndChangesNothing) {
   const auto wc = evaluate_wave_case(paper(), 1.3, 1.0 / 30.0);
-  const auto solver = make_solver("quasi-steady", Settings("t"));
+  const auto solver = make_solver("quasi-steady", Settings("t"), paper().propeller);
   const CaseResult none = run_case(paper(), wc, {"a", 0, MotionConfig::none}, *solver);
   const CaseResult heave = run_case(paper(), wc, {"b", 0, MotionConfig::heave}, *solver);
   EXPECT_NEAR(heave.summary.KT_mean, none.summary.KT_mean, 1e-12);
@@ -108,7 +108,7 @@ TEST(QuasiSteady, CgPivotAddsLeverArmHeaveOfTheHub) {
   StudyConfig cfg = paper();
   cfg.pivot = PitchPivot::cg;
   const auto wc = evaluate_wave_case(cfg, 1.15, 1.0 / 60.0);
-  const auto solver = make_solver("quasi-steady", Settings("t"));
+  const auto solver = make_solver("quasi-steady", Settings("t"), paper().propeller);
   const CaseResult r = run_case(cfg, wc, {"p", 0, MotionConfig::pitch}, *solver);
   // Hub heave amplitude ~ |x_p| theta_a for pitch alone about the CG.
   const double expect = std::abs(cfg.hub_position.x()) * r.summary.pitch_amp_rad;
@@ -138,7 +138,7 @@ TEST(StudyRunner, ResumeSkipsFinishedCasesAndRerunsChangedInputs) {
 
 TEST(Results, CaseRecordRoundTripsThroughJson) {
   const auto wc = evaluate_wave_case(paper(), 1.0, 1.0 / 90.0);
-  const auto solver = make_solver("quasi-steady", Settings("t"));
+  const auto solver = make_solver("quasi-steady", Settings("t"), paper().propeller);
   const CaseResult r = run_case(paper(), wc, {"lam1.000_H1-90_pitch", 0, MotionConfig::pitch}, *solver);
   const CaseSummary back = io::case_from_json(io::case_to_json(r.summary));
   EXPECT_EQ(back.id, r.summary.id);

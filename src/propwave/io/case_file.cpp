@@ -272,8 +272,8 @@ StudyConfig read_case_file(const std::filesystem::path& path,
   cfg.solver_name = solver.string("name", "a solver name");
   cfg.solver_settings = solver.settings("settings");
   solver.finish();
-  // Build the solver once here so that an unknown name or bad setting fails at read time.
-  (void)make_solver(cfg.solver_name, cfg.solver_settings);
+  // An unknown name or a bad setting fails at read time.
+  check_solver(cfg.solver_name, cfg.solver_settings);
 
   if (auto t = root.opt_table("time")) {
     cfg.time.startup_periods = static_cast<int>(t->integer_or("startup_periods", 1, 0, 100, "an integer 0 to 100"));

@@ -4,6 +4,7 @@
 
 #include "propwave/core/error.hpp"
 #include "propwave/propeller/quasi_steady.hpp"
+#include "propwave/propeller/vlm_solver.hpp"
 
 namespace propwave {
 
@@ -27,13 +28,40 @@ std::vector<double> ForceHistory::torque(RotationSense sense) const {
   return out;
 }
 
-std::vector<std::string> solver_names() { return {"quasi-steady"}; }
+std::vector<std::string> solver_names() { return {"quasi-steady", "vlm", "vlm-surrogate"}; }
 
-std::unique_ptr<PropellerSolver> make_solver(const std::string& name, const Settings& settings) {
-  if (name == "quasi-steady") return std::make_unique<QuasiSteadySolver>(settings);
+namespace {
+[[noreturn]] void unknown(const std::string& name, const Settings& settings) {
   std::string list;
   for (const auto& n : solver_names()) list += (list.empty() ? "" : ", ") + n;
   throw InputError(settings.origin(), "solver.name", "\"" + name + "\"", "one of " + list);
+}
+const std::vector<std::string> surrogate_keys{"J_min", "J_max", "J_step", "crossflow_max", "crossflow_steps",
+                                              "revolutions", "degrees_per_step", "reference_n_rps"};
+}  // namespace
+
+void check_solver(const std::string& name, const Settings& settings) {
+  const Settings s = settings;  // the checks mark keys as read on a copy
+  if (name == "quasi-steady") {
+    s.finish();
+  } else if (name == "vlm") {
+    (void)read_vlm_settings(s);
+    s.finish();
+  } else if (name == "vlm-surrogate") {
+    (void)read_vlm_settings(s);
+    s.finish(surrogate_keys);
+  } else {
+    unknown(name, settings);
+  }
+}
+
+std::unique_ptr<PropellerSolver> make_solver(const std::string& name, const Settings& settings,
+                                             const PropellerModel& propeller) {
+  check_solver(name, settings);
+  if (name == "quasi-steady") return std::make_unique<QuasiSteadySolver>(settings);
+  if (name == "vlm") return std::make_unique<VlmSolver>(settings, propeller);
+  if (name == "vlm-surrogate") return std::make_unique<VlmSurrogateSolver>(settings, propeller);
+  unknown(name, settings);
 }
 
 }  // namespace propwave

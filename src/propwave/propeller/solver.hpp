@@ -73,7 +73,12 @@ class PropellerSolver {
 
 // Known solver names, for --help and error messages.
 std::vector<std::string> solver_names();
-// Throws InputError naming settings.origin() for an unknown name or a bad setting.
-std::unique_ptr<PropellerSolver> make_solver(const std::string& name, const Settings& settings);
+// Builds the named solver for this propeller (a blade solver prepares its lattice, the
+// surrogate its table). Throws InputError naming settings.origin() for an unknown name, a bad
+// setting or a propeller the solver cannot use.
+std::unique_ptr<PropellerSolver> make_solver(const std::string& name, const Settings& settings,
+                                             const PropellerModel& propeller);
+// Checks the name and the settings without building anything.
+void check_solver(const std::string& name, const Settings& settings);
 
 }  // namespace propwave

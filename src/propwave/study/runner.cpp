@@ -14,7 +14,7 @@ StudyResult run_study(const StudyConfig& cfg, const RunOptions& opt, CaseStore& 
   res.waves = evaluate_wave_cases(cfg);
   res.specs = expand_matrix(cfg, res.waves);
   res.cases.resize(res.specs.size());
-  const auto solver = make_solver(cfg.solver_name, cfg.solver_settings);
+  const auto solver = make_solver(cfg.solver_name, cfg.solver_settings, cfg.propeller);
 
   std::mutex mu;
   std::size_t done = 0;

@@ -17,8 +17,8 @@
 namespace propwave::vlm {
 
 struct VlmSettings {
-  int radial = 12;                // spanwise strips
-  int chordwise = 6;              // chordwise rings
+  int radial = 16;                // spanwise strips
+  int chordwise = 8;              // chordwise rings
   double core = 0.002;            // vortex core radius / D (capped by the lattice spacing)
   bool thickness = true;          // source lattice for the blade thickness
   bool viscous = true;            // section drag from the friction line
@@ -28,7 +28,7 @@ struct VlmSettings {
   int rows_per_level = 12;        // rows kept at each coarser level (2, 4, 8, ... steps per row)
   int far_update_every = 1;       // far-wake velocities recomputed every k steps (levels >= 2)
   double steady_wake_step_deg = 7.5;
-  int steady_iterations = 4;      // momentum-wake iterations in the steady mode
+  int steady_iterations = 6;      // wake-alignment iterations in the steady mode
 };
 
 struct Lattice {

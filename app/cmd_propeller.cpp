@@ -1,0 +1,131 @@
+// propwave geometry PROPELLER.toml --stl out.stl; propwave openwater PROPELLER.toml --solver vlm --J ...
+#include <cmath>
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "propwave/core/constants.hpp"
+#include "propwave/core/error.hpp"
+#include "propwave/io/files.hpp"
+#include "propwave/io/propeller_io.hpp"
+#include "propwave/io/result_table.hpp"
+#include "propwave/io/toml_reader.hpp"
+#include "propwave/io/transfer_functions.hpp"
+#include "propwave/propeller/surface.hpp"
+#include "propwave/propeller/vlm_solver.hpp"
+
+namespace propwave::app {
+
+Action add_geometry(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "geometry",
+      "Blade geometry of a propeller file: principal figures (Z, D, hub, P/D and chord at 0.7R,\n"
+      "A_E/A_0) and, with --stl, a binary STL of the blades and the hub (each a closed, outward-\n"
+      "oriented shell; the blades start inside the hub).");
+  struct Opts {
+    std::string file, stl, format = "table";
+    int radial = 30, chordwise = 40;
+  };
+  auto o = std::make_shared<Opts>();
+  cmd->add_option("propeller", o->file, "Propeller geometry file (TOML)")->required();
+  cmd->add_option("--stl", o->stl, "Write the surface to this STL file");
+  cmd->add_option("--radial", o->radial, "STL sections per blade")->check(CLI::Range(4, 400))->capture_default_str();
+  cmd->add_option("--chordwise", o->chordwise, "STL points per side of a section")->check(CLI::Range(4, 400))->capture_default_str();
+  add_format_option(*cmd, o->format);
+  return [o] {
+    const auto format = io::parse_output_format(o->format);
+    const PropellerGeometry g = io::read_propeller_geometry(o->file);
+    const TriangleMesh mesh = propeller_surface(g, o->radial, o->chordwise);
+    bool closed = true;
+    double blade_volume = 0;
+    for (int k = 0; k < g.blades(); ++k) {
+      const TriangleMesh b = blade_surface(g, k, o->radial, o->chordwise);
+      closed = closed && b.is_closed_manifold();
+      blade_volume += b.volume();
+    }
+    closed = closed && hub_surface(g).is_closed_manifold();
+    if (!o->stl.empty()) io::write_file_atomic(o->stl, io::stl_binary(mesh, "propwave " + g.name()));
+    io::ResultTable t;
+    t.columns = {"name", "blades", "diameter_m", "hub_ratio", "P_D_07", "c_D_07", "AE_A0", "triangles", "watertight",
+                 "blade_volume_m3"};
+    t.add({g.name(), static_cast<double>(g.blades()), g.diameter(), g.hub_ratio(), g.pitch_ratio_07(),
+           g.chord(0.7) / g.diameter(), g.expanded_area_ratio(), static_cast<double>(mesh.triangles.size()),
+           std::string(closed ? "yes" : "no"), blade_volume});
+    std::cout << io::render(t, format);
+    return closed ? 0 : 3;
+  };
+}
+
+Action add_openwater(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "openwater",
+      "Open-water curve of a propeller by the vortex lattice: columns J, KT, KQ, 10KQ, eta0 and\n"
+      "the viscous parts (ITTC-78 section drag). --solver vlm solves the steady problem with an\n"
+      "aligned frozen wake; vlm-time runs the time-domain lattice to a periodic state and averages\n"
+      "the last revolution. --crossflow adds an oblique stream (crossflow V_c/(nD)) and prints\n"
+      "the mean side forces and the once-per-revolution blade load of that run.");
+  struct Opts {
+    std::string file, solver = "vlm", J = "0.3:0.9:0.1", format = "table";
+    double n = 10.0, temperature = 15.0, crossflow = 0.0, revolutions = 12.0, degrees = 6.0;
+    std::vector<std::string> settings;
+  };
+  auto o = std::make_shared<Opts>();
+  cmd->add_option("propeller", o->file, "Propeller geometry file (TOML)")->required();
+  cmd->add_option("--solver", o->solver, "vlm (steady) or vlm-time (time domain)")->check(CLI::IsMember({"vlm", "vlm-time"}))->capture_default_str();
+  cmd->add_option("--J", o->J, "Advance ratios: START:STOP:STEP or a comma list")->capture_default_str();
+  cmd->add_option("--n", o->n, "Shaft rate [rev/s] (sets the Reynolds number)")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--temperature", o->temperature, "Fresh-water temperature [deg C]")->capture_default_str();
+  cmd->add_option("--crossflow", o->crossflow, "Crossflow ratio V_c/(nD) (time domain)")->check(CLI::Range(0.0, 2.0))->capture_default_str();
+  cmd->add_option("--revolutions", o->revolutions, "Time domain: revolutions run")->capture_default_str();
+  cmd->add_option("--degrees-per-step", o->degrees, "Time domain: shaft rotation per step")->capture_default_str();
+  cmd->add_option("--setting", o->settings, "A solver setting KEY=VALUE (see docs/models.md), repeatable");
+  add_format_option(*cmd, o->format);
+  return [o] {
+    const auto format = io::parse_output_format(o->format);
+    auto geometry = std::make_shared<PropellerGeometry>(io::read_propeller_geometry(o->file));
+    PropellerModel model;
+    model.name = geometry->name();
+    model.diameter_m = geometry->diameter();
+    model.blades = geometry->blades();
+    model.pitch_ratio = geometry->pitch_ratio_07();
+    model.sense = geometry->sense();
+    model.geometry = geometry;
+    Settings settings("command line --setting");
+    for (const auto& kv : o->settings) {
+      const auto eq = kv.find('=');
+      if (eq == std::string::npos) throw InputError("command line", "--setting", kv, "KEY=VALUE");
+      const std::string k = kv.substr(0, eq), v = kv.substr(eq + 1);
+      char* end = nullptr;
+      const double d = std::strtod(v.c_str(), &end);
+      if (v == "true" || v == "false") settings.set(k, v == "true");
+      else if (end && *end == '\0' && !v.empty()) {
+        if (v.find_first_of(".eE") == std::string::npos) settings.set(k, static_cast<long long>(d));
+        else settings.set(k, d);
+      } else settings.set(k, v);
+    }
+    const VlmSolver solver(settings, model);
+    settings.finish();
+    const Water water = fresh_water(o->temperature);
+    const double D = geometry->diameter(), n = o->n, kt = water.density_kgpm3 * n * n * std::pow(D, 4);
+    io::ResultTable t;
+    const bool time = o->solver == "vlm-time";
+    t.columns = {"J", "KT", "KQ", "10KQ", "eta0"};
+    if (!time) t.columns.insert(t.columns.end(), {"KT_viscous", "10KQ_viscous"});
+    else t.columns.insert(t.columns.end(), {"crossflow", "KFy", "KFz", "KMy", "KMz", "KT_blade_1P"});
+    for (double J : io::parse_lambda_range(o->J)) {
+      if (!time) {
+        const vlm::SteadyResult r = solver.steady(J * n * D, n, water);
+        t.add({J, r.KT, r.KQ, 10 * r.KQ, r.eta0, r.KT_viscous, 10 * r.KQ_viscous});
+      } else {
+        const ObliqueLoads r = oblique_inflow(solver, model, J, o->crossflow, n, water, o->revolutions, o->degrees);
+        const double KT = r.KF.x(), KQ = -(geometry->sense() == RotationSense::right_handed ? 1.0 : -1.0) * r.KM.x();
+        t.add({J, KT, KQ, 10 * KQ, J * KT / (two_pi * KQ), o->crossflow, r.KF.y(), r.KF.z(), r.KM.y(), r.KM.z(), r.KT_blade_1P});
+      }
+    }
+    (void)kt;
+    std::cout << io::render(t, format);
+    return 0;
+  };
+}
+
+}  // namespace propwave::app

@@ -1,0 +1,280 @@
+#include "propwave/propeller/vlm/unsteady.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+
+#include "propwave/core/constants.hpp"
+#include "propwave/core/error.hpp"
+#include "propwave/propeller/vlm/biot_savart.hpp"
+
+namespace propwave::vlm {
+namespace {
+
+Eigen::Vector3d rotate_x(const Eigen::Vector3d& p, double a) {
+  const double c = std::cos(a), s = std::sin(a);
+  return {p.x(), c * p.y() - s * p.z(), s * p.y() + c * p.z()};
+}
+
+// Velocity at p (blade frame) of ring m with unit strength.
+Eigen::Vector3d ring_velocity(const std::array<Eigen::Vector3d, 4>& q, const Eigen::Vector3d& p, double d) {
+  Eigen::Vector3d v = Eigen::Vector3d::Zero();
+  for (int e = 0; e < 4; ++e) v += segment_velocity(q[static_cast<std::size_t>(e)], q[static_cast<std::size_t>((e + 1) % 4)], p, d);
+  return v;
+}
+
+struct WakeBlade {
+  std::vector<std::vector<Eigen::Vector3d>> rows;  // row 0: the trailing edge now
+  std::vector<std::vector<double>> gamma;          // interval k between rows k and k+1
+  std::vector<int> span;                           // steps per interval
+};
+
+// A bound segment with its net-strength weights over the ring strengths.
+struct BoundSegment {
+  int blade, a_ring, b_ring;  // strength = Gamma[a_ring] - Gamma[b_ring] (b_ring < 0: none)
+  Eigen::Vector3d p0, p1;     // blade frame
+  int cp_ring;                // whose control point's wake velocity it uses
+};
+
+}  // namespace
+
+UnsteadyOutput run_unsteady(const Lattice& L, const VlmSettings& s, const SolverRequest& rq,
+                            const SteadyResult& steady) {
+  const int NR = L.rings(), NM = L.rings_per_blade();
+  const double n = rq.n_rps, omega = two_pi * n, rho = rq.water.density_kgpm3, nu = rq.water.kinematic_viscosity_m2ps;
+  const double dt = rq.time.dt_s, VA = rq.advance_speed_mps, delta = L.core;
+  const std::size_t steps = rq.time.steps();
+  if (steps == 0) throw InputError("vlm", "time grid", "", "a positive time span and step");
+  const double u0 = s.wake_alignment == "inflow" ? 0.0 : steady.u0_mps;
+
+  // Implicit Kutta ring behind each trailing-edge ring: from the trailing edge now to where
+  // it was one step ago under steady rotation and convection (blade frame).
+  auto nominal_previous = [&](const Eigen::Vector3d& p) {
+    Eigen::Vector3d q = rotate_x(p, -L.spin_sign * omega * dt);
+    q.x() -= (VA + u0) * dt;
+    return q;
+  };
+  std::vector<std::array<Eigen::Vector3d, 4>> kutta(static_cast<std::size_t>(L.Z * L.N));
+  for (int b = 0; b < L.Z; ++b)
+    for (int j = 0; j < L.N; ++j) {
+      const auto& te = L.te[static_cast<std::size_t>(b)];
+      const Eigen::Vector3d a = te[static_cast<std::size_t>(j)], c = te[static_cast<std::size_t>(j) + 1];
+      kutta[static_cast<std::size_t>(b * L.N + j)] = {a, c, nominal_previous(c), nominal_previous(a)};
+    }
+  auto full_ring_velocity = [&](int m, const Eigen::Vector3d& p) -> Eigen::Vector3d {
+    Eigen::Vector3d v = ring_velocity(L.ring[static_cast<std::size_t>(m)], p, delta);
+    if (m % L.M == L.M - 1) v += ring_velocity(kutta[static_cast<std::size_t>(m / L.M)], p, delta);
+    return v;
+  };
+  // Influence matrix (blade frame, invariant under rigid motion).
+  Eigen::MatrixXd A(NR, NR);
+  for (int k = 0; k < NR; ++k)
+    for (int m = 0; m < NR; ++m) A(k, m) = full_ring_velocity(m, L.cp[static_cast<std::size_t>(k)]).dot(L.normal[static_cast<std::size_t>(k)]);
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(A);
+
+  // Bound segments (spanwise at each ring's leading edge, chordwise on each strip's outer side).
+  std::vector<BoundSegment> segs;
+  for (int b = 0; b < L.Z; ++b)
+    for (int j = 0; j < L.N; ++j)
+      for (int i = 0; i < L.M; ++i) {
+        const int k = L.index(b, j, i);
+        const auto& q = L.ring[static_cast<std::size_t>(k)];
+        segs.push_back({b, k, i > 0 ? k - 1 : -1, q[0], q[1], k});
+        segs.push_back({b, k, j + 1 < L.N ? k + L.M : -1, q[1], q[2], k});
+      }
+  // Bound-induced velocity at the segment midpoints per unit ring strength (blade frame).
+  const auto NS = static_cast<Eigen::Index>(segs.size());
+  Eigen::MatrixXd Bx(NS, NR), By(NS, NR), Bz(NS, NR);
+  for (Eigen::Index i = 0; i < NS; ++i) {
+    const Eigen::Vector3d mid = 0.5 * (segs[static_cast<std::size_t>(i)].p0 + segs[static_cast<std::size_t>(i)].p1);
+    for (int m = 0; m < NR; ++m) {
+      const Eigen::Vector3d v = full_ring_velocity(m, mid);
+      Bx(i, m) = v.x();
+      By(i, m) = v.y();
+      Bz(i, m) = v.z();
+    }
+  }
+  // Other blades' thickness sources at the nominal section speeds (blade frame, constant).
+  const std::size_t own = L.src_pos.size() / static_cast<std::size_t>(L.Z);
+  auto source_field = [&](const Eigen::Vector3d& p, int blade) -> Eigen::Vector3d {
+    Eigen::Vector3d v = Eigen::Vector3d::Zero();
+    for (std::size_t q = 0; q < L.src_pos.size(); ++q) {
+      if (static_cast<int>(q / own) == blade) continue;
+      const double r = L.r_mid[static_cast<std::size_t>(L.src_strip[q])];
+      v += source_velocity(L.src_pos[q], std::hypot(VA, omega * r) * L.src_q_per_speed[q], p, delta);
+    }
+    return v;
+  };
+  std::vector<Eigen::Vector3d> src_cp(static_cast<std::size_t>(NR)), src_seg(segs.size());
+  for (int k = 0; k < NR; ++k) src_cp[static_cast<std::size_t>(k)] = source_field(L.cp[static_cast<std::size_t>(k)], k / NM);
+  for (std::size_t i = 0; i < segs.size(); ++i) src_seg[i] = source_field(0.5 * (segs[i].p0 + segs[i].p1), segs[i].blade);
+
+  const Eigen::Vector3d hub0 = rq.kinematics.spec().hub_position;
+  auto conv_velocity = [&](const Eigen::Vector3d& p, double t) -> Eigen::Vector3d {
+    Eigen::Vector3d v = rq.inflow.velocity(p, t);
+    if (u0 > 0) v.x() -= wake_induced_axial(u0, hub0.x() - p.x(), L.R);
+    return v;
+  };
+
+  std::vector<WakeBlade> wake(static_cast<std::size_t>(L.Z));
+  Eigen::VectorXd gamma = Eigen::VectorXd::Zero(NR), gamma_prev = gamma;
+  UnsteadyOutput out;
+  auto& h = out.result.history;
+  out.blade_thrust.assign(static_cast<std::size_t>(L.Z), {});
+  out.strip_radius = L.r_mid;
+  std::vector<double> circ_sum(static_cast<std::size_t>(L.N), 0.0);
+  int circ_count = 0;
+  const std::size_t steps_per_rev = static_cast<std::size_t>(std::max(1.0, std::round(1.0 / (n * dt))));
+  SegmentSet ws;
+  std::vector<Eigen::Vector3d> cp_ship(static_cast<std::size_t>(NR)), n_ship(static_cast<std::size_t>(NR)), vw(static_cast<std::size_t>(NR));
+  const int max_level_rows = std::max(2, s.rows_per_level);
+  const double max_age = s.wake_revolutions / (n * dt);  // steps
+
+  for (std::size_t step = 0; step <= steps; ++step) {
+    const double t = std::min(static_cast<double>(step) * dt, rq.time.t_end_s);
+    const PropellerState st = rq.kinematics.at(t);
+    const Eigen::Matrix3d& Rb = st.blade_to_ship;
+    // 1. Convect the wake by one step and shed a new row at the trailing edges.
+    for (int b = 0; b < L.Z; ++b) {
+      auto& w = wake[static_cast<std::size_t>(b)];
+      for (auto& row : w.rows)
+        for (auto& p : row) p += conv_velocity(p, t - dt) * dt;
+      std::vector<Eigen::Vector3d> te;
+      for (const auto& p : L.te[static_cast<std::size_t>(b)]) te.push_back(st.position_of(p));
+      if (w.rows.empty()) {
+        w.rows.push_back(std::move(te));
+      } else {
+        w.rows.insert(w.rows.begin(), std::move(te));
+        w.gamma.insert(w.gamma.begin(), std::vector<double>(static_cast<std::size_t>(L.N), 0.0));  // ring 0: set after the solve
+        w.span.insert(w.span.begin(), 1);
+      }
+    }
+    // 2. Wake-induced velocities at the control points (rings k >= 1; ring 0 is in A).
+    ws.clear();
+    for (int b = 0; b < L.Z; ++b) {
+      const auto& w = wake[static_cast<std::size_t>(b)];
+      const std::size_t K = w.gamma.size();  // intervals
+      for (std::size_t k = 1; k <= K; ++k) {
+        const auto& row = w.rows[k];
+        for (int j = 0; j < L.N; ++j) {
+          const double g = (k < K ? w.gamma[k][static_cast<std::size_t>(j)] : 0.0) - (k >= 2 ? w.gamma[k - 1][static_cast<std::size_t>(j)] : 0.0);
+          if (g != 0.0) ws.add(row[static_cast<std::size_t>(j)], row[static_cast<std::size_t>(j) + 1], g);
+        }
+        if (k < K) {
+          const auto& next = w.rows[k + 1];
+          for (int j = 0; j <= L.N; ++j) {
+            const double g = (j > 0 ? w.gamma[k][static_cast<std::size_t>(j) - 1] : 0.0) - (j < L.N ? w.gamma[k][static_cast<std::size_t>(j)] : 0.0);
+            if (g != 0.0) ws.add(row[static_cast<std::size_t>(j)], next[static_cast<std::size_t>(j)], g);
+          }
+        }
+      }
+    }
+    Eigen::VectorXd rhs(NR);
+    for (int k = 0; k < NR; ++k) {
+      cp_ship[static_cast<std::size_t>(k)] = st.position_of(L.cp[static_cast<std::size_t>(k)]);
+      n_ship[static_cast<std::size_t>(k)] = Rb * L.normal[static_cast<std::size_t>(k)];
+      vw[static_cast<std::size_t>(k)] = induced_velocity(ws, cp_ship[static_cast<std::size_t>(k)], delta);
+      const Eigen::Vector3d v = rq.inflow.velocity(cp_ship[static_cast<std::size_t>(k)], t) - st.velocity_at(cp_ship[static_cast<std::size_t>(k)]) +
+                                vw[static_cast<std::size_t>(k)] + Rb * src_cp[static_cast<std::size_t>(k)];
+      rhs(k) = -v.dot(n_ship[static_cast<std::size_t>(k)]);
+    }
+    // 3. Solve; the newest wake ring takes the trailing-edge strength.
+    gamma_prev = gamma;
+    gamma = lu.solve(rhs);
+    for (int b = 0; b < L.Z; ++b) {
+      auto& w = wake[static_cast<std::size_t>(b)];
+      if (!w.gamma.empty())
+        for (int j = 0; j < L.N; ++j) w.gamma[0][static_cast<std::size_t>(j)] = gamma(L.index(b, j, L.M - 1));
+    }
+    // 4. Forces.
+    const Eigen::VectorXd vbx = Bx * gamma, vby = By * gamma, vbz = Bz * gamma;
+    Eigen::Vector3d F = Eigen::Vector3d::Zero(), M = Eigen::Vector3d::Zero();
+    std::vector<double> blade_T(static_cast<std::size_t>(L.Z), 0.0);
+    const Eigen::Vector3d axis = st.shaft_axis();
+    for (std::size_t i = 0; i < segs.size(); ++i) {
+      const BoundSegment& sg = segs[i];
+      const double g = gamma(sg.a_ring) - (sg.b_ring >= 0 ? gamma(sg.b_ring) : 0.0);
+      if (g == 0.0) continue;
+      const Eigen::Vector3d p0 = st.position_of(sg.p0), p1 = st.position_of(sg.p1), mid = 0.5 * (p0 + p1);
+      const auto ii = static_cast<Eigen::Index>(i);
+      const Eigen::Vector3d v = rq.inflow.velocity(mid, t) - st.velocity_at(mid) + vw[static_cast<std::size_t>(sg.cp_ring)] +
+                                Rb * (Eigen::Vector3d(vbx(ii), vby(ii), vbz(ii)) + src_seg[i]);
+      const Eigen::Vector3d f = rho * g * v.cross(p1 - p0);
+      F += f;
+      M += (mid - st.hub).cross(f);
+      blade_T[static_cast<std::size_t>(sg.blade)] += f.dot(axis);
+    }
+    for (int k = 0; k < NR; ++k) {  // unsteady term
+      const double dG = step > 0 ? (gamma(k) - gamma_prev(k)) / dt : 0.0;
+      const Eigen::Vector3d f = rho * dG * L.area[static_cast<std::size_t>(k)] * n_ship[static_cast<std::size_t>(k)];
+      F += f;
+      M += (cp_ship[static_cast<std::size_t>(k)] - st.hub).cross(f);
+      blade_T[static_cast<std::size_t>(k / NM)] += f.dot(axis);
+    }
+    if (s.viscous)
+      for (int b = 0; b < L.Z; ++b)
+        for (int j = 0; j < L.N; ++j) {
+          const int k = L.index(b, j, L.M / 2);
+          const Eigen::Vector3d& p = cp_ship[static_cast<std::size_t>(k)];
+          const Eigen::Vector3d v = rq.inflow.velocity(p, t) - st.velocity_at(p) + vw[static_cast<std::size_t>(k)];
+          const double Vm = v.norm(), c = L.chord[static_cast<std::size_t>(j)];
+          const double cd = section_drag_coefficient(Vm * c / nu, L.t_c[static_cast<std::size_t>(j)]);
+          const Eigen::Vector3d f = 0.5 * rho * Vm * cd * c * L.dr[static_cast<std::size_t>(j)] * v;
+          F += f;
+          M += (p - st.hub).cross(f);
+          blade_T[static_cast<std::size_t>(b)] += f.dot(axis);
+        }
+    if (!F.allFinite() || !M.allFinite()) throw NumericalError("vlm: non-finite forces at t = " + std::to_string(t));
+    const Eigen::Matrix3d to_shaft = st.shaft_to_ship.transpose();
+    h.t.push_back(t);
+    h.force.push_back(to_shaft * F);
+    h.moment.push_back(to_shaft * M);
+    for (int b = 0; b < L.Z; ++b) out.blade_thrust[static_cast<std::size_t>(b)].push_back(blade_T[static_cast<std::size_t>(b)]);
+    if (step + steps_per_rev > steps) {
+      for (int j = 0; j < L.N; ++j) circ_sum[static_cast<std::size_t>(j)] += gamma(L.index(0, j, L.M - 1));
+      ++circ_count;
+    }
+    // 5. Coarsen: keep near_rows single-step intervals, then rows_per_level of each doubled span.
+    for (auto& w : wake) {
+      // Spans are non-decreasing powers of two from the youngest interval to the oldest.
+      std::size_t start = 0;
+      for (int span = 1; start < w.span.size() && span <= (1 << 20); span *= 2) {
+        std::size_t end = start;
+        while (end < w.span.size() && w.span[end] == span) ++end;
+        const int limit = span == 1 ? std::max(2, s.near_rows) : max_level_rows;
+        if (static_cast<int>(end - start) > limit) {
+          // Merge the two oldest intervals of this span: drop the row between them; the shed
+          // vorticity there moves to the merged ring's ends.
+          const std::size_t a = end - 2, b = end - 1;
+          for (int j = 0; j < L.N; ++j)
+            w.gamma[a][static_cast<std::size_t>(j)] = 0.5 * (w.gamma[a][static_cast<std::size_t>(j)] + w.gamma[b][static_cast<std::size_t>(j)]);
+          w.span[a] = 2 * span;
+          w.rows.erase(w.rows.begin() + static_cast<std::ptrdiff_t>(b));
+          w.gamma.erase(w.gamma.begin() + static_cast<std::ptrdiff_t>(b));
+          w.span.erase(w.span.begin() + static_cast<std::ptrdiff_t>(b));
+          end = a;
+        }
+        start = end;
+      }
+      double age = 0;
+      for (int sp : w.span) age += sp;
+      while (!w.span.empty() && age > max_age) {
+        age -= w.span.back();
+        w.span.pop_back();
+        w.gamma.pop_back();
+        w.rows.pop_back();
+      }
+    }
+  }
+  for (int j = 0; j < L.N; ++j) out.strip_circulation_mean.push_back(circ_count ? circ_sum[static_cast<std::size_t>(j)] / circ_count : 0.0);
+  out.result.diagnostics["rings"] = NR;
+  out.result.diagnostics["steps"] = static_cast<double>(steps);
+  out.result.diagnostics["core_radius_m"] = delta;
+  out.result.diagnostics["wake_u0_mps"] = u0;
+  std::size_t rows = 0;
+  for (const auto& w : wake) rows += w.rows.size();
+  out.result.diagnostics["wake_rows_per_blade"] = static_cast<double>(rows) / L.Z;
+  return out;
+}
+
+}  // namespace propwave::vlm

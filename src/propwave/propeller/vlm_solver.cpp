@@ -1,0 +1,176 @@
+#include "propwave/propeller/vlm_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "propwave/core/constants.hpp"
+#include "propwave/core/error.hpp"
+#include "propwave/propeller/geometry.hpp"
+
+namespace propwave {
+
+vlm::VlmSettings read_vlm_settings(const Settings& s) {
+  vlm::VlmSettings v;
+  v.radial = static_cast<int>(s.get_int_in("radial_panels", v.radial, 3, 80));
+  v.chordwise = static_cast<int>(s.get_int_in("chordwise_panels", v.chordwise, 2, 40));
+  v.core = s.get_double_in("core_D", v.core, 1e-6, 0.1);
+  v.thickness = s.get_bool("thickness", v.thickness);
+  v.viscous = s.get_bool("viscous", v.viscous);
+  v.wake_alignment = s.get_string("wake_alignment", v.wake_alignment);
+  if (v.wake_alignment != "momentum" && v.wake_alignment != "inflow")
+    throw InputError(s.origin(), s.where("wake_alignment"), "\"" + v.wake_alignment + "\"", "\"momentum\" or \"inflow\"");
+  v.wake_revolutions = s.get_double_in("wake_revolutions", v.wake_revolutions, 0.5, 50);
+  v.near_rows = static_cast<int>(s.get_int_in("near_rows", v.near_rows, 2, 2000));
+  v.rows_per_level = static_cast<int>(s.get_int_in("rows_per_level", v.rows_per_level, 2, 2000));
+  v.steady_iterations = static_cast<int>(s.get_int_in("steady_iterations", 6, 1, 50));
+  return v;
+}
+
+namespace {
+const PropellerGeometry& geometry_of(const PropellerModel& m, const std::string& solver) {
+  if (!m.geometry)
+    throw InputError(m.name, "propeller.geometry", "missing",
+                     "a blade geometry file (propeller.geometry in the case file) for solver " + solver);
+  return *m.geometry;
+}
+}  // namespace
+
+VlmSolver::VlmSolver(const Settings& settings, const PropellerModel& model)
+    : settings_(read_vlm_settings(settings)),
+      lattice_(vlm::build_lattice(geometry_of(model, "vlm"), settings_)) {}
+
+vlm::SteadyResult VlmSolver::steady(double VA, double n, const Water& w) const {
+  return vlm::solve_steady(lattice_, settings_, {VA, n, w.density_kgpm3, w.kinematic_viscosity_m2ps});
+}
+
+vlm::UnsteadyOutput VlmSolver::run_full(const SolverRequest& rq) const {
+  const vlm::SteadyResult st = steady(rq.advance_speed_mps, rq.n_rps, rq.water);
+  vlm::UnsteadyOutput out = vlm::run_unsteady(lattice_, settings_, rq, st);
+  out.result.diagnostics["steady_KT"] = st.KT;
+  out.result.diagnostics["steady_KQ"] = st.KQ;
+  return out;
+}
+
+SolverResult VlmSolver::run(const SolverRequest& rq) const { return run_full(rq).result; }
+
+namespace {
+class UniformStream final : public InflowField {
+ public:
+  explicit UniformStream(Eigen::Vector3d u) : u_(std::move(u)) {}
+  Eigen::Vector3d velocity(const Eigen::Vector3d&, double) const override { return u_; }
+
+ private:
+  Eigen::Vector3d u_;
+};
+}  // namespace
+
+ObliqueLoads oblique_inflow(const VlmSolver& solver, const PropellerModel& model, double J, double mu,
+                            double n, const Water& water, double revolutions, double deg_per_step) {
+  const double D = model.diameter_m;
+  PropellerMotionSpec spec;
+  spec.n_rps = n;
+  spec.sense = model.sense;
+  const PropellerKinematics kin(spec);
+  const UniformStream inflow(Eigen::Vector3d(-J * n * D, -mu * n * D, 0.0));
+  const SolverRequest rq{model, kin, inflow, water, n, J * n * D, {revolutions / n, deg_per_step / (360.0 * n)}};
+  const vlm::UnsteadyOutput out = solver.run_full(rq);
+  const auto& h = out.result.history;
+  const double t0 = (revolutions - 1.0) / n;
+  Eigen::Vector3d F = Eigen::Vector3d::Zero(), M = Eigen::Vector3d::Zero();
+  int count = 0;
+  double bmax = -1e300, bmin = 1e300;
+  for (std::size_t i = 0; i < h.t.size(); ++i) {
+    if (h.t[i] < t0 - 1e-12) continue;
+    F += h.force[i];
+    M += h.moment[i];
+    ++count;
+    bmax = std::max(bmax, out.blade_thrust[0][i]);
+    bmin = std::min(bmin, out.blade_thrust[0][i]);
+  }
+  const double kt = water.density_kgpm3 * n * n * std::pow(D, 4);
+  ObliqueLoads o;
+  o.J = J;
+  o.crossflow = mu;
+  // The crossflow frame: y along the water's crossflow (-y of the shaft frame here).
+  const Eigen::Matrix3d to_cross = (Eigen::Matrix3d() << 1, 0, 0, 0, -1, 0, 0, 0, -1).finished();
+  o.KF = to_cross * F / (count * kt);
+  o.KM = to_cross * M / (count * kt * D);
+  o.KT_blade_1P = 0.5 * (bmax - bmin) / kt;
+  return o;
+}
+
+VlmSurrogateSolver::VlmSurrogateSolver(const Settings& s, const PropellerModel& model) : sense_(model.sense) {
+  const double Jmin = s.get_double_in("J_min", 0.2, 0.0, 2.0), Jmax = s.get_double_in("J_max", 0.9, 0.0, 2.5);
+  const double Jstep = s.get_double_in("J_step", 0.1, 0.01, 1.0);
+  const double mumax = s.get_double_in("crossflow_max", 0.3, 0.0, 2.0);
+  const int musteps = static_cast<int>(s.get_int_in("crossflow_steps", 3, 1, 20));
+  const double revs = s.get_double_in("revolutions", 6.0, 2.0, 100.0);
+  const double dps = s.get_double_in("degrees_per_step", 6.0, 0.5, 30.0);
+  const double nref = s.get_double_in("reference_n_rps", 12.0, 0.1, 1000.0);
+  if (!(Jmax > Jmin)) throw InputError(s.origin(), s.where("J_max"), std::to_string(Jmax), "J_max > J_min");
+  const VlmSolver solver(s, model);  // reads and checks the lattice settings
+  for (double J = Jmin; J <= Jmax + 1e-9; J += Jstep) J_.push_back(J);
+  for (int k = 0; k <= musteps; ++k) mu_.push_back(mumax * k / musteps);
+  const Water water = fresh_water(15.0);
+  for (double J : J_)
+    for (double mu : mu_) table_.push_back(oblique_inflow(solver, model, J, mu, nref, water, revs, dps));
+}
+
+ObliqueLoads VlmSurrogateSolver::lookup(double J, double mu) const {
+  auto bracket = [](const std::vector<double>& g, double x, std::size_t& i, double& w) {
+    if (g.size() == 1) { i = 0; w = 0; return; }
+    auto it = std::upper_bound(g.begin(), g.end(), x);
+    i = it == g.begin() ? 0 : std::min<std::size_t>(static_cast<std::size_t>(it - g.begin()) - 1, g.size() - 2);
+    w = (x - g[i]) / (g[i + 1] - g[i]);  // linear extrapolation outside
+  };
+  std::size_t i, k;
+  double wi, wk;
+  bracket(J_, J, i, wi);
+  bracket(mu_, mu, k, wk);
+  const std::size_t nm = mu_.size();
+  auto at = [&](std::size_t a, std::size_t b) -> const ObliqueLoads& { return table_[a * nm + b]; };
+  ObliqueLoads o;
+  o.J = J;
+  o.crossflow = mu;
+  const std::size_t k1 = nm > 1 ? k + 1 : k, i1 = J_.size() > 1 ? i + 1 : i;
+  auto blend = [&](auto get) {
+    return (1 - wi) * ((1 - wk) * get(at(i, k)) + wk * get(at(i, k1))) + wi * ((1 - wk) * get(at(i1, k)) + wk * get(at(i1, k1)));
+  };
+  o.KF = blend([](const ObliqueLoads& x) { return x.KF; });
+  o.KM = blend([](const ObliqueLoads& x) { return x.KM; });
+  o.KT_blade_1P = blend([](const ObliqueLoads& x) { return x.KT_blade_1P; });
+  return o;
+}
+
+SolverResult VlmSurrogateSolver::run(const SolverRequest& rq) const {
+  const double n = rq.n_rps, D = rq.propeller.diameter_m, rho = rq.water.density_kgpm3;
+  const double kt = rho * n * n * std::pow(D, 4);
+  SolverResult out;
+  auto& h = out.history;
+  std::size_t outside = 0;
+  for (std::size_t i = 0; i <= rq.time.steps(); ++i) {
+    const double t = std::min(static_cast<double>(i) * rq.time.dt_s, rq.time.t_end_s);
+    const PropellerState st = rq.kinematics.at(t);
+    const Eigen::Vector3d rel_ship = rq.inflow.velocity(st.hub, t) - st.hub_velocity;
+    const Eigen::Vector3d rel = st.shaft_to_ship.transpose() * rel_ship;  // shaft frame
+    const double J = -rel.x() / (n * D);
+    const Eigen::Vector2d c(rel.y(), rel.z());
+    const double mu = c.norm() / (n * D);
+    if (J < J_.front() || J > J_.back() || mu > mu_.back()) ++outside;
+    const ObliqueLoads o = lookup(J, mu);
+    // Crossflow frame -> shaft frame: y_c along the crossflow direction c.
+    const Eigen::Vector2d ey = mu > 1e-12 ? Eigen::Vector2d(c / c.norm()) : Eigen::Vector2d(1, 0);
+    const Eigen::Vector2d ez(-ey.y(), ey.x());
+    auto to_shaft = [&](const Eigen::Vector3d& v) {
+      return Eigen::Vector3d(v.x(), v.y() * ey.x() + v.z() * ez.x(), v.y() * ey.y() + v.z() * ez.y());
+    };
+    h.t.push_back(t);
+    h.force.push_back(to_shaft(o.KF) * kt);
+    h.moment.push_back(to_shaft(o.KM) * kt * D);
+  }
+  out.diagnostics["samples_outside_table"] = static_cast<double>(outside);
+  if (outside > 0) out.warnings.push_back(std::to_string(outside) + " samples outside the surrogate table (linear extrapolation)");
+  return out;
+}
+
+}  // namespace propwave

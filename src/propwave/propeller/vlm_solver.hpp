@@ -1,0 +1,84 @@
+#pragma once
+// The vortex-lattice solvers behind the pipeline's PropellerSolver interface.
+//
+//  * "vlm": the time-domain lattice (vlm/unsteady.hpp) driven by the case's kinematics.
+//  * "vlm-surrogate": a table of the lattice's mean response over the axial advance ratio and
+//    the crossflow ratio, evaluated instant by instant from the relative inflow at the hub.
+//
+// Settings ([solver.settings]):
+//   key               meaning                                             default
+//   radial_panels     strips per blade                                    16
+//   chordwise_panels  rings per strip                                     8
+//   core_D            vortex core radius / D (capped by the lattice)      0.002
+//   thickness         other blades' source lattices                       true
+//   viscous           ITTC-78 section drag                                true
+//   wake_alignment    "momentum" (inflow + mean induced) or "inflow"      "momentum"
+//   wake_revolutions  wake length kept                                    8
+//   near_rows         single-step wake rows kept                          36
+//   rows_per_level    rows kept at each coarser wake level                12
+//   steady_iterations wake alignment iterations of the steady mode        6
+// vlm-surrogate adds:
+//   J_min, J_max, J_step       axial advance ratios of the table          0.2, 0.9, 0.1
+//   crossflow_max, crossflow_steps  crossflow ratio V_c/(nD) range        0.3, 3
+//   revolutions                oblique-flow run length per table point    6
+//   degrees_per_step           time step of the table runs                6
+//   reference_n_rps            shaft rate of the table runs               12
+#include <memory>
+#include <vector>
+
+#include "propwave/propeller/solver.hpp"
+#include "propwave/propeller/vlm/lattice.hpp"
+#include "propwave/propeller/vlm/steady.hpp"
+#include "propwave/propeller/vlm/unsteady.hpp"
+
+namespace propwave {
+
+vlm::VlmSettings read_vlm_settings(const Settings& s);
+
+class VlmSolver final : public PropellerSolver {
+ public:
+  VlmSolver(const Settings& settings, const PropellerModel& model);
+  std::string name() const override { return "vlm"; }
+  SolverResult run(const SolverRequest& request) const override;
+  vlm::UnsteadyOutput run_full(const SolverRequest& request) const;
+  vlm::SteadyResult steady(double advance_speed_mps, double n_rps, const Water& water) const;
+  const vlm::Lattice& lattice() const { return lattice_; }
+  const vlm::VlmSettings& settings() const { return settings_; }
+
+ private:
+  vlm::VlmSettings settings_;
+  vlm::Lattice lattice_;
+};
+
+// Mean loads of the propeller in an oblique uniform stream, in the crossflow frame: x along
+// the shaft, y along the crossflow component of the water's velocity, z = x cross y.
+struct ObliqueLoads {
+  double J = 0;              // axial advance ratio V_ax / (n D)
+  double crossflow = 0;      // V_c / (n D)
+  Eigen::Vector3d KF{0, 0, 0};  // F / (rho n^2 D^4)
+  Eigen::Vector3d KM{0, 0, 0};  // M / (rho n^2 D^5), about the hub
+  double KT_blade_1P = 0;    // once-per-revolution amplitude of one blade's thrust coefficient
+};
+
+// Runs the time-domain lattice in a uniform stream V_ax along -x (from ahead) plus V_c along
+// -y of the shaft frame (the water moves towards -y) for 'revolutions' revolutions and
+// averages the last one.
+ObliqueLoads oblique_inflow(const VlmSolver& solver, const PropellerModel& model, double J,
+                            double crossflow, double n_rps, const Water& water, double revolutions,
+                            double degrees_per_step);
+
+class VlmSurrogateSolver final : public PropellerSolver {
+ public:
+  VlmSurrogateSolver(const Settings& settings, const PropellerModel& model);
+  std::string name() const override { return "vlm-surrogate"; }
+  SolverResult run(const SolverRequest& request) const override;
+  const std::vector<ObliqueLoads>& table() const { return table_; }
+  ObliqueLoads lookup(double J, double crossflow) const;
+
+ private:
+  std::vector<double> J_, mu_;
+  std::vector<ObliqueLoads> table_;  // J-major
+  RotationSense sense_ = RotationSense::right_handed;
+};
+
+}  // namespace propwave
