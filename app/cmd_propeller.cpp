@@ -14,6 +14,8 @@
 #include "propwave/propeller/surface.hpp"
 #include "propwave/propeller/vlm_solver.hpp"
 
+#include <fmt/format.h>
+
 namespace propwave::app {
 
 Action add_geometry(CLI::App& app) {
@@ -124,6 +126,95 @@ Action add_openwater(CLI::App& app) {
     }
     (void)kt;
     std::cout << io::render(t, format);
+    return 0;
+  };
+}
+
+}  // namespace propwave::app
+
+#include "propwave/core/minimize.hpp"
+#include "propwave/io/tables.hpp"
+
+namespace propwave::app {
+
+Action add_calibrate(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "calibrate",
+      "Scale a blade's pitch and camber (two factors) so that the steady vortex-lattice open-water\n"
+      "curve matches a measured one, by Nelder-Mead on the relative errors of KT and 10KQ\n"
+      "(weight 1 inside --fit-range, 1/4 outside). Writes the calibrated geometry (TOML + CSV) and\n"
+      "prints the parameters and the residuals at every J.");
+  struct Opts {
+    std::string file, target, out, J = "0.1:0.9:0.1", range = "0.3:0.8";
+    double n = 13.4;
+    int max_eval = 60;
+  };
+  auto o = std::make_shared<Opts>();
+  cmd->add_option("propeller", o->file, "Base geometry (TOML)")->required();
+  cmd->add_option("--target", o->target, "Open-water CSV (J, KT, KQ or 10KQ) to match")->required();
+  cmd->add_option("--out", o->out, "Calibrated geometry file to write (TOML; the CSV beside it)")->required();
+  cmd->add_option("--J", o->J, "Advance ratios to compare")->capture_default_str();
+  cmd->add_option("--fit-range", o->range, "J range LO:HI of full weight")->capture_default_str();
+  cmd->add_option("--n", o->n, "Shaft rate [rev/s]")->capture_default_str();
+  cmd->add_option("--max-evaluations", o->max_eval, "Objective evaluations at most")->capture_default_str();
+  return [o] {
+    const PropellerGeometry base = io::read_propeller_geometry(o->file);
+    const OpenWaterCurve target = io::read_open_water_csv(o->target);
+    const auto Js = io::parse_lambda_range(o->J);
+    const auto colon = o->range.find(':');
+    if (colon == std::string::npos) throw InputError("command line", "--fit-range", o->range, "LO:HI");
+    const double lo = std::stod(o->range.substr(0, colon)), hi = std::stod(o->range.substr(colon + 1));
+    const Water water = fresh_water(15.0);
+    auto evaluate = [&](double pf, double cf, std::vector<vlm::SteadyResult>* out) {
+      auto g = std::make_shared<PropellerGeometry>(base.scaled(pf, cf));
+      PropellerModel m;
+      m.name = g->name();
+      m.diameter_m = g->diameter();
+      m.blades = g->blades();
+      m.sense = g->sense();
+      m.geometry = g;
+      const VlmSolver solver(Settings("calibrate"), m);
+      double sum = 0;
+      for (double J : Js) {
+        const vlm::SteadyResult r = solver.steady(J * o->n * g->diameter(), o->n, water);
+        const double w = (J >= lo - 1e-9 && J <= hi + 1e-9) ? 1.0 : 0.25;
+        const double ekt = r.KT / target.KT(J) - 1.0, ekq = r.KQ / target.KQ(J) - 1.0;
+        sum += w * (ekt * ekt + ekq * ekq);
+        if (out) out->push_back(r);
+      }
+      return sum;
+    };
+    int count = 0;
+    const MinimizeResult best = nelder_mead(
+        [&](const Eigen::VectorXd& x) {
+          ++count;
+          const double v = evaluate(x(0), x(1), nullptr);
+          std::cerr << "propwave: calibrate evaluation " << count << ": pitch x" << x(0) << ", camber x" << x(1) << ", objective " << v << "\n";
+          return v;
+        },
+        Eigen::Vector2d(1.0, 1.0), Eigen::Vector2d(0.05, 0.3), 1e-6, o->max_eval);
+    std::vector<vlm::SteadyResult> res;
+    const double objective = evaluate(best.x(0), best.x(1), &res);
+    const PropellerGeometry g = base.scaled(best.x(0), best.x(1));
+    io::ResultTable t;
+    t.columns = {"J", "KT", "KT_target", "KT_error_pct", "10KQ", "10KQ_target", "10KQ_error_pct"};
+    std::string residuals;
+    for (std::size_t i = 0; i < Js.size(); ++i) {
+      const double J = Js[i];
+      t.add({J, res[i].KT, target.KT(J), 100 * (res[i].KT / target.KT(J) - 1), 10 * res[i].KQ, 10 * target.KQ(J),
+             100 * (res[i].KQ / target.KQ(J) - 1)});
+      residuals += fmt::format("  J {:.2f}: KT {:.4f} ({:+.1f} %), 10KQ {:.4f} ({:+.1f} %)\n", J, res[i].KT,
+                               100 * (res[i].KT / target.KT(J) - 1), 10 * res[i].KQ, 100 * (res[i].KQ / target.KQ(J) - 1));
+    }
+    io::write_propeller_geometry(
+        o->out, g,
+        fmt::format("{}: calibrated by 'propwave calibrate' from {}\nto the open-water curve {} at n = {} rev/s "
+                    "(steady vortex lattice, default settings).\npitch factor {:.5f}, camber factor {:.5f}, "
+                    "objective {:.3e} after {} evaluations\nresiduals:\n{}",
+                    g.name(), o->file, o->target, o->n, best.x(0), best.x(1), objective, best.evaluations, residuals));
+    std::cout << fmt::format("pitch_factor {:.5f}\ncamber_factor {:.5f}\nobjective {:.4e}\nevaluations {}\n", best.x(0),
+                             best.x(1), objective, best.evaluations)
+              << io::render(t, io::OutputFormat::table);
     return 0;
   };
 }

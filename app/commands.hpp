@@ -18,6 +18,7 @@ Action add_hydrostatics(CLI::App& app);
 Action add_rao(CLI::App& app);
 Action add_geometry(CLI::App& app);
 Action add_openwater(CLI::App& app);
+Action add_calibrate(CLI::App& app);
 
 // Shared option: --format table|csv|json.
 void add_format_option(CLI::App& cmd, std::string& format);

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   reg(propwave::app::add_rao);
   reg(propwave::app::add_geometry);
   reg(propwave::app::add_openwater);
+  reg(propwave::app::add_calibrate);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -6,6 +6,7 @@
 #include "propwave/core/error.hpp"
 #include "propwave/io/csv.hpp"
 #include "propwave/io/hull_io.hpp"
+#include "propwave/io/propeller_io.hpp"
 #include "propwave/io/rao_formats.hpp"
 #include "propwave/resistance/liu_papanikolaou.hpp"
 #include "propwave/io/tables.hpp"
@@ -86,6 +87,16 @@ void read_propeller(TomlSection s, StudyConfig& cfg) {
   p.open_water = read_open_water_csv(
       s.existing_path("open_water", "a CSV open-water table with columns J, KT, KQ or 10KQ"));
   cfg.hub_position = read_vec3(s, "position_m", "[x, y, z] of the hub centre in the ship frame, m");
+  if (s.has("geometry")) {
+    const auto path = s.existing_path("geometry", "a blade geometry file (TOML, docs/propeller.md)");
+    auto g = std::make_shared<PropellerGeometry>(read_propeller_geometry(path));
+    if (g->blades() != p.blades || std::abs(g->diameter() - p.diameter_m) > 1e-6 * p.diameter_m)
+      s.fail("geometry", "\"" + path.string() + "\"",
+             "a geometry with the case's blades (" + std::to_string(p.blades) + ") and diameter (" + format_number(p.diameter_m) +
+                 " m); it has " + std::to_string(g->blades()) + " and " + format_number(g->diameter()) + " m");
+    if (g->sense() != p.sense) s.fail("geometry", "\"" + path.string() + "\"", "the case's rotation sense");
+    p.geometry = std::move(g);
+  }
   s.finish();
 }
 
@@ -318,6 +329,15 @@ nlohmann::json resolved_inputs(const StudyConfig& cfg) {
                 {"kinematic_viscosity_m2ps", cfg.water.kinematic_viscosity_m2ps},
                 {"gravity_mps2", cfg.water.gravity_mps2}};
   const auto& p = cfg.propeller;
+  if (p.geometry) {
+    json sections = json::array();
+    for (const auto& q : p.geometry->sections())
+      sections.push_back({q.r_R, q.c_D, q.P_D, q.t0_c, q.f0_c, q.skew_deg, q.rake_D});
+    j["propeller_geometry"] = {{"name", p.geometry->name()}, {"hub_ratio", p.geometry->hub_ratio()},
+                               {"meanline", to_string(p.geometry->meanline())},
+                               {"thickness", to_string(p.geometry->thickness())},
+                               {"sections_r_c_P_t_f_skew_rake", sections}};
+  }
   j["propeller"] = {{"name", p.name}, {"diameter_m", p.diameter_m}, {"blades", p.blades},
                     {"pitch_ratio", p.pitch_ratio},
                     {"rotation", p.sense == RotationSense::right_handed ? "right" : "left"},

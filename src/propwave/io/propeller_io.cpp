@@ -86,8 +86,13 @@ PropellerGeometry read_propeller_geometry(TomlSection& p) {
     const double ae = b->number_in("ae_a0", NAN, 0.2, 1.6, "A_E/A_0, 0.2 to 1.6");
     const double pd = b->number_in("pitch_ratio", NAN, 0.3, 2.0, "P/D, 0.3 to 2");
     const auto outline = read_outline(b->existing_path("outline", "the B-series outline table (r_R, ccon, ac, bc, Ar, Br)"));
+    BSeriesOptions bo;
+    bo.skew = b->bool_or("skew", true);
+    bo.rake = b->bool_or("rake", true);
+    bo.sections = b->choice("sections", {"b_series", "naca"}, std::string("b_series"));
+    bo.naca_camber = b->number_in("naca_camber", 0.02, 0.0, 0.1, "f0/c for sections = \"naca\", 0 to 0.1");
     b->finish();
-    g = wageningen_b(outline, Z, ae, pd, D, hub, sense, name);
+    g = wageningen_b(outline, Z, ae, pd, D, hub, sense, name, bo);
   } else {
     const auto ml = p.choice("meanline", {"naca_a08", "parabolic", "flat"}, std::string("naca_a08"));
     const auto th = p.choice("thickness", {"naca66_dtrc", "parabolic", "elliptic"}, std::string("naca66_dtrc"));

@@ -190,7 +190,7 @@ PropellerGeometry PropellerGeometry::scaled(double pitch_factor, double camber_f
 
 PropellerGeometry wageningen_b(const std::vector<BSeriesOutlineRow>& outline, int Z, double ae,
                                double pd, double D, double hub, RotationSense sense,
-                               const std::string& name) {
+                               const std::string& name, const BSeriesOptions& opt) {
   if (Z < 4) throw InputError(name, "blades", std::to_string(Z), "Z >= 4 for this B-series outline table");
   if (!(ae > 0.2 && ae < 1.6)) throw InputError(name, "ae_a0", std::to_string(ae), "an expanded area ratio 0.2 to 1.6");
   std::vector<RadialSection> s;
@@ -204,13 +204,17 @@ PropellerGeometry wageningen_b(const std::vector<BSeriesOutlineRow>& outline, in
     const double r = 0.5 * row.r_R * D;
     const double phi = std::atan(pd * D / (two_pi * r));
     // Mid-chord from the generator line (ac = LE to generator, fraction of chord): skew back > 0.
-    q.skew_deg = (0.5 - row.ac) * q.c_D * D * std::cos(phi) / r * 180.0 / pi;
-    q.rake_D = 0.5 * row.r_R * std::tan(15.0 * pi / 180.0);
+    q.skew_deg = opt.skew ? (0.5 - row.ac) * q.c_D * D * std::cos(phi) / r * 180.0 / pi : 0.0;
+    q.rake_D = opt.rake ? 0.5 * row.r_R * std::tan(15.0 * pi / 180.0) : 0.0;
     s.push_back(q);
   }
   // The tip has no chord: carry the thickness ratio of the last section with one.
   for (std::size_t i = s.size(); i-- > 0;)
     if (s[i].c_D <= 0 && i > 0) s[i].t0_c = s[i - 1].t0_c;
+  if (opt.sections == "naca") {
+    for (auto& q : s) q.f0_c = opt.naca_camber;
+    return PropellerGeometry(name, Z, D, hub, sense, std::move(s), Meanline::naca_a08, ThicknessForm::naca66_dtrc);
+  }
   for (auto& q : s) q.f0_c = 0.5 * q.t0_c;  // flat face: the meanline at half the thickness
   return PropellerGeometry(name, Z, D, hub, sense, std::move(s), Meanline::parabolic, ThicknessForm::parabolic);
 }

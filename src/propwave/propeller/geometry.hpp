@@ -101,8 +101,17 @@ class PropellerGeometry {
 struct BSeriesOutlineRow {
   double r_R, ccon, ac, bc, Ar, Br;
 };
+struct BSeriesOptions {
+  bool skew = true;   // mid-chord offsets of the published outline
+  bool rake = true;   // 15 deg aft
+  // "b_series": flat face, parabolic back (f0 = t0/2). "naca": NACA 66 (DTRC modified)
+  // thickness and an a = 0.8 meanline of camber ratio naca_camber at every radius.
+  std::string sections = "b_series";
+  double naca_camber = 0.02;
+};
 PropellerGeometry wageningen_b(const std::vector<BSeriesOutlineRow>& outline, int blades,
                                double area_ratio, double pitch_ratio, double diameter_m,
-                               double hub_ratio, RotationSense sense, const std::string& name);
+                               double hub_ratio, RotationSense sense, const std::string& name,
+                               const BSeriesOptions& options = {});
 
 }  // namespace propwave

@@ -17,12 +17,13 @@ vlm::VlmSettings read_vlm_settings(const Settings& s) {
   v.thickness = s.get_bool("thickness", v.thickness);
   v.viscous = s.get_bool("viscous", v.viscous);
   v.wake_alignment = s.get_string("wake_alignment", v.wake_alignment);
-  if (v.wake_alignment != "momentum" && v.wake_alignment != "inflow")
-    throw InputError(s.origin(), s.where("wake_alignment"), "\"" + v.wake_alignment + "\"", "\"momentum\" or \"inflow\"");
+  if (v.wake_alignment != "momentum" && v.wake_alignment != "lifting_line" && v.wake_alignment != "inflow")
+    throw InputError(s.origin(), s.where("wake_alignment"), "\"" + v.wake_alignment + "\"", "\"lifting_line\", \"momentum\" or \"inflow\"");
   v.wake_revolutions = s.get_double_in("wake_revolutions", v.wake_revolutions, 0.5, 50);
   v.near_rows = static_cast<int>(s.get_int_in("near_rows", v.near_rows, 2, 2000));
   v.rows_per_level = static_cast<int>(s.get_int_in("rows_per_level", v.rows_per_level, 2, 2000));
   v.steady_iterations = static_cast<int>(s.get_int_in("steady_iterations", 6, 1, 50));
+  v.far_update_every = static_cast<int>(s.get_int_in("far_update_every", v.far_update_every, 1, 100));
   return v;
 }
 

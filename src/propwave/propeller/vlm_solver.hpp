@@ -17,6 +17,7 @@
 //   near_rows         single-step wake rows kept                          36
 //   rows_per_level    rows kept at each coarser wake level                12
 //   steady_iterations wake alignment iterations of the steady mode        6
+//   far_update_every  far-wake velocities recomputed every k steps        4
 // vlm-surrogate adds:
 //   J_min, J_max, J_step       axial advance ratios of the table          0.2, 0.9, 0.1
 //   crossflow_max, crossflow_steps  crossflow ratio V_c/(nD) range        0.3, 3

@@ -15,28 +15,30 @@ void SegmentSet::reserve(std::size_t n) {
 }
 
 void SegmentSet::add(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double g) {
-  ax.push_back(a.x()); ay.push_back(a.y()); az.push_back(a.z());
-  bx.push_back(b.x()); by.push_back(b.y()); bz.push_back(b.z());
-  gamma.push_back(g);
+  ax.push_back(static_cast<float>(a.x())); ay.push_back(static_cast<float>(a.y())); az.push_back(static_cast<float>(a.z()));
+  bx.push_back(static_cast<float>(b.x())); by.push_back(static_cast<float>(b.y())); bz.push_back(static_cast<float>(b.z()));
+  gamma.push_back(static_cast<float>(g));
 }
 
 Eigen::Vector3d induced_velocity(const SegmentSet& s, const Eigen::Vector3d& p, double delta) {
-  const double px = p.x(), py = p.y(), pz = p.z(), d2 = delta * delta;
+  // Coordinates relative to p (in double) keep single precision accurate near p.
+  const float px = 0.0f, py = 0.0f, pz = 0.0f, d2 = static_cast<float>(delta * delta);
+  const float ox = static_cast<float>(p.x()), oy = static_cast<float>(p.y()), oz = static_cast<float>(p.z());
   const std::size_t n = s.size();
-  const double* ax = s.ax.data(); const double* ay = s.ay.data(); const double* az = s.az.data();
-  const double* bx = s.bx.data(); const double* by = s.by.data(); const double* bz = s.bz.data();
-  const double* g = s.gamma.data();
-  double vx = 0, vy = 0, vz = 0;
+  const float* ax = s.ax.data(); const float* ay = s.ay.data(); const float* az = s.az.data();
+  const float* bx = s.bx.data(); const float* by = s.by.data(); const float* bz = s.bz.data();
+  const float* g = s.gamma.data();
+  float vx = 0, vy = 0, vz = 0;
 #pragma omp simd reduction(+ : vx, vy, vz)
   for (std::size_t i = 0; i < n; ++i) {
-    const double r1x = px - ax[i], r1y = py - ay[i], r1z = pz - az[i];
-    const double r2x = px - bx[i], r2y = py - by[i], r2z = pz - bz[i];
-    const double r0x = bx[i] - ax[i], r0y = by[i] - ay[i], r0z = bz[i] - az[i];
-    const double cx = r1y * r2z - r1z * r2y, cy = r1z * r2x - r1x * r2z, cz = r1x * r2y - r1y * r2x;
-    const double c2 = cx * cx + cy * cy + cz * cz + d2 * (r0x * r0x + r0y * r0y + r0z * r0z) + 1e-300;
-    const double n1 = std::sqrt(r1x * r1x + r1y * r1y + r1z * r1z + 1e-300);
-    const double n2 = std::sqrt(r2x * r2x + r2y * r2y + r2z * r2z + 1e-300);
-    const double k = g[i] * ((r0x * r1x + r0y * r1y + r0z * r1z) / n1 - (r0x * r2x + r0y * r2y + r0z * r2z) / n2) / c2;
+    const float r1x = px - (ax[i] - ox), r1y = py - (ay[i] - oy), r1z = pz - (az[i] - oz);
+    const float r2x = px - (bx[i] - ox), r2y = py - (by[i] - oy), r2z = pz - (bz[i] - oz);
+    const float r0x = r1x - r2x, r0y = r1y - r2y, r0z = r1z - r2z;
+    const float cx = r1y * r2z - r1z * r2y, cy = r1z * r2x - r1x * r2z, cz = r1x * r2y - r1y * r2x;
+    const float c2 = cx * cx + cy * cy + cz * cz + d2 * (r0x * r0x + r0y * r0y + r0z * r0z) + 1e-30f;
+    const float n1 = std::sqrt(r1x * r1x + r1y * r1y + r1z * r1z + 1e-30f);
+    const float n2 = std::sqrt(r2x * r2x + r2y * r2y + r2z * r2z + 1e-30f);
+    const float k = g[i] * ((r0x * r1x + r0y * r1y + r0z * r1z) / n1 - (r0x * r2x + r0y * r2y + r0z * r2z) / n2) / c2;
     vx += k * cx;
     vy += k * cy;
     vz += k * cz;

@@ -212,14 +212,18 @@ SteadyResult solve_steady(const Lattice& L, const VlmSettings& s, const Operatin
       u_mean += ua[static_cast<std::size_t>(j)] * r * L.dr[static_cast<std::size_t>(j)];
       r_sum += r * L.dr[static_cast<std::size_t>(j)];
     }
-    res.u0_mps = r_sum > 0 ? u_mean / r_sum : 0.0;
+    res.u0_mps = r_sum > 0 ? u_mean / r_sum : 0.0;  // replaced below for "momentum"
     auto node_value = [&](const std::vector<double>& strip, int j) {
       if (j == 0) return strip.front();
       if (j == L.N) return 0.5 * strip.back();
       return 0.5 * (strip[static_cast<std::size_t>(j) - 1] + strip[static_cast<std::size_t>(j)]);
     };
+    // "momentum": every trailing line takes the actuator disc's u_disc = (V_A/2)(sqrt(1 + C_T) - 1).
+    const double u_disc = VA > 0 ? std::max(0.0, momentum_u0(T, VA, L.R, rho)) : 0.0;
+    if (s.wake_alignment == "momentum") res.u0_mps = u_disc;
     for (int j = 0; j <= L.N; ++j) {
-      u_node[static_cast<std::size_t>(j)] = 0.5 * (u_node[static_cast<std::size_t>(j)] + node_value(ua, j));
+      const double ua_target = s.wake_alignment == "momentum" ? u_disc : node_value(ua, j);
+      u_node[static_cast<std::size_t>(j)] = 0.5 * (u_node[static_cast<std::size_t>(j)] + ua_target);
       ut_node[static_cast<std::size_t>(j)] = 0.5 * (ut_node[static_cast<std::size_t>(j)] + node_value(uts, j));
     }
   }

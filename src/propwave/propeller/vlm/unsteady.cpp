@@ -125,7 +125,8 @@ UnsteadyOutput run_unsteady(const Lattice& L, const VlmSettings& s, const Solver
   std::vector<double> circ_sum(static_cast<std::size_t>(L.N), 0.0);
   int circ_count = 0;
   const std::size_t steps_per_rev = static_cast<std::size_t>(std::max(1.0, std::round(1.0 / (n * dt))));
-  SegmentSet ws;
+  SegmentSet ws, wf;
+  std::vector<Eigen::Vector3d> v_far(static_cast<std::size_t>(NR), Eigen::Vector3d::Zero());
   std::vector<Eigen::Vector3d> cp_ship(static_cast<std::size_t>(NR)), n_ship(static_cast<std::size_t>(NR)), vw(static_cast<std::size_t>(NR));
   const int max_level_rows = std::max(2, s.rows_per_level);
   const double max_age = s.wake_revolutions / (n * dt);  // steps
@@ -149,22 +150,30 @@ UnsteadyOutput run_unsteady(const Lattice& L, const VlmSettings& s, const Solver
         w.span.insert(w.span.begin(), 1);
       }
     }
-    // 2. Wake-induced velocities at the control points (rings k >= 1; ring 0 is in A).
+    // 2. Wake-induced velocities at the control points (rings k >= 1; ring 0 is in A). The far
+    //    wake (intervals of 4 or more steps) is re-evaluated every far_update_every steps: it
+    //    is nearly axisymmetric, so its velocity at the turning blades changes slowly.
+    const bool far_now = step % static_cast<std::size_t>(std::max(1, s.far_update_every)) == 0;
     ws.clear();
+    wf.clear();
     for (int b = 0; b < L.Z; ++b) {
       const auto& w = wake[static_cast<std::size_t>(b)];
       const std::size_t K = w.gamma.size();  // intervals
       for (std::size_t k = 1; k <= K; ++k) {
         const auto& row = w.rows[k];
+        SegmentSet& set = w.span[k - 1] >= 4 ? wf : ws;  // the row's age decides near or far
+        if (&set == &wf && !far_now) continue;
         for (int j = 0; j < L.N; ++j) {
           const double g = (k < K ? w.gamma[k][static_cast<std::size_t>(j)] : 0.0) - (k >= 2 ? w.gamma[k - 1][static_cast<std::size_t>(j)] : 0.0);
-          if (g != 0.0) ws.add(row[static_cast<std::size_t>(j)], row[static_cast<std::size_t>(j) + 1], g);
+          if (g != 0.0) set.add(row[static_cast<std::size_t>(j)], row[static_cast<std::size_t>(j) + 1], g);
         }
         if (k < K) {
           const auto& next = w.rows[k + 1];
+          SegmentSet& tset = w.span[k] >= 4 ? wf : ws;
+          if (&tset == &wf && !far_now) continue;
           for (int j = 0; j <= L.N; ++j) {
             const double g = (j > 0 ? w.gamma[k][static_cast<std::size_t>(j) - 1] : 0.0) - (j < L.N ? w.gamma[k][static_cast<std::size_t>(j)] : 0.0);
-            if (g != 0.0) ws.add(row[static_cast<std::size_t>(j)], next[static_cast<std::size_t>(j)], g);
+            if (g != 0.0) tset.add(row[static_cast<std::size_t>(j)], next[static_cast<std::size_t>(j)], g);
           }
         }
       }
@@ -173,7 +182,8 @@ UnsteadyOutput run_unsteady(const Lattice& L, const VlmSettings& s, const Solver
     for (int k = 0; k < NR; ++k) {
       cp_ship[static_cast<std::size_t>(k)] = st.position_of(L.cp[static_cast<std::size_t>(k)]);
       n_ship[static_cast<std::size_t>(k)] = Rb * L.normal[static_cast<std::size_t>(k)];
-      vw[static_cast<std::size_t>(k)] = induced_velocity(ws, cp_ship[static_cast<std::size_t>(k)], delta);
+      if (far_now) v_far[static_cast<std::size_t>(k)] = wf.size() ? induced_velocity(wf, cp_ship[static_cast<std::size_t>(k)], delta) : Eigen::Vector3d::Zero();
+      vw[static_cast<std::size_t>(k)] = induced_velocity(ws, cp_ship[static_cast<std::size_t>(k)], delta) + v_far[static_cast<std::size_t>(k)];
       const Eigen::Vector3d v = rq.inflow.velocity(cp_ship[static_cast<std::size_t>(k)], t) - st.velocity_at(cp_ship[static_cast<std::size_t>(k)]) +
                                 vw[static_cast<std::size_t>(k)] + Rb * src_cp[static_cast<std::size_t>(k)];
       rhs(k) = -v.dot(n_ship[static_cast<std::size_t>(k)]);
