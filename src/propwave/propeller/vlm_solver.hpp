@@ -14,8 +14,8 @@
 //   viscous           ITTC-78 section drag                                true
 //   wake_alignment    "momentum" (inflow + mean induced) or "inflow"      "momentum"
 //   wake_revolutions  wake length kept                                    8
-//   near_rows         single-step wake rows kept                          36
-//   rows_per_level    rows kept at each coarser wake level                12
+//   near_rows         single-step wake rows kept                          24
+//   rows_per_level    rows kept at each coarser wake level                8
 //   steady_iterations wake alignment iterations of the steady mode        6
 //   far_update_every  far-wake velocities recomputed every k steps        4
 // vlm-surrogate adds:

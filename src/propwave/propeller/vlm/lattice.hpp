@@ -24,8 +24,8 @@ struct VlmSettings {
   bool viscous = true;            // section drag from the friction line
   std::string wake_alignment = "momentum";  // "inflow" or "momentum" (inflow + mean induced axial velocity)
   double wake_revolutions = 8.0;  // wake length kept behind the blades
-  int near_rows = 36;             // wake rows kept at full time resolution
-  int rows_per_level = 12;        // rows kept at each coarser level (2, 4, 8, ... steps per row)
+  int near_rows = 24;             // wake rows kept at full time resolution
+  int rows_per_level = 8;         // rows kept at each coarser level (2, 4, 8, ... steps per row)
   int far_update_every = 4;       // far-wake velocities (rows of 4 steps or more) recomputed every k steps
   double steady_wake_step_deg = 7.5;
   int steady_iterations = 6;      // wake-alignment iterations in the steady mode
