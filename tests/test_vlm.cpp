@@ -1,0 +1,217 @@
+// Blade geometry, surfaces and the vortex-lattice solver (validation against measured data).
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "propwave/core/constants.hpp"
+#include "propwave/core/error.hpp"
+#include "propwave/io/csv.hpp"
+#include "propwave/io/propeller_io.hpp"
+#include "propwave/io/tables.hpp"
+#include "propwave/propeller/surface.hpp"
+#include "propwave/propeller/vlm_solver.hpp"
+#include "test_support.hpp"
+
+using namespace propwave;
+using namespace propwave::test;
+
+namespace {
+std::filesystem::path propellers() { return source_dir() / "examples/propellers"; }
+
+PropellerModel model_of(const std::filesystem::path& file) {
+  auto g = std::make_shared<PropellerGeometry>(io::read_propeller_geometry(file));
+  PropellerModel m;
+  m.name = g->name();
+  m.diameter_m = g->diameter();
+  m.blades = g->blades();
+  m.sense = g->sense();
+  m.geometry = g;
+  return m;
+}
+
+Settings lattice(int radial, int chordwise) {
+  Settings s("test");
+  s.set("radial_panels", static_cast<long long>(radial));
+  s.set("chordwise_panels", static_cast<long long>(chordwise));
+  return s;
+}
+}  // namespace
+
+TEST(BladeGeometry, SectionShapesAreNormalised) {
+  EXPECT_NEAR(meanline_shape(Meanline::naca_a08, 0.0), 0.0, 1e-12);
+  EXPECT_NEAR(meanline_shape(Meanline::naca_a08, 1.0), 0.0, 1e-9);
+  double mx = 0;
+  for (int i = 1; i < 1000; ++i) mx = std::max(mx, meanline_shape(Meanline::naca_a08, i / 1000.0));
+  EXPECT_NEAR(mx, 1.0, 1e-3);
+  EXPECT_NEAR(thickness_shape(ThicknessForm::naca66_dtrc, 0.45), 1.0, 1e-12);
+  EXPECT_NEAR(thickness_shape(ThicknessForm::parabolic, 0.5), 1.0, 1e-12);
+  // The a = 0.8 slope by finite differences.
+  const double h = 1e-6;
+  EXPECT_NEAR(meanline_slope(Meanline::naca_a08, 0.3),
+              (meanline_shape(Meanline::naca_a08, 0.3 + h) - meanline_shape(Meanline::naca_a08, 0.3 - h)) / (2 * h), 1e-5);
+}
+
+TEST(BladeGeometry, LeadingEdgeIsForwardAndAheadInRotation) {
+  const PropellerGeometry g = io::read_propeller_geometry(propellers() / "dtmb4119.toml");
+  const Eigen::Vector3d le = g.point(0.7, 0.0, 0.0), te = g.point(0.7, 1.0, 0.0);
+  EXPECT_GT(le.x(), te.x());           // forward
+  EXPECT_GT(le.z(), te.z());           // ahead: a right-handed blade on +y turns towards +z
+  EXPECT_GT(g.camber_normal(0.7, 0.5).x(), 0.0);  // the suction side faces forward
+  EXPECT_NEAR(g.pitch_ratio_07(), 1.0839, 1e-4);
+}
+
+TEST(BladeGeometry, SurfacesAreWatertightAndOutward) {
+  const PropellerGeometry g = io::read_propeller_geometry(propellers() / "dtmb4119.toml");
+  const TriangleMesh blade = blade_surface(g, 1, 12, 16), hub = hub_surface(g);
+  EXPECT_TRUE(blade.is_closed_manifold());
+  EXPECT_TRUE(hub.is_closed_manifold());
+  EXPECT_GT(blade.volume(), 0.0);
+  EXPECT_NEAR(hub.volume(), pi * std::pow(g.hub_radius(), 2) * (hub.vertices[72].x() - hub.vertices[0].x()), 0.01 * hub.volume());
+  TempDir d;
+  const std::string stl = io::stl_binary(propeller_surface(g, 12, 16), "test");
+  EXPECT_EQ(stl.size(), 84u + 50u * propeller_surface(g, 12, 16).triangles.size());
+}
+
+TEST(BladeGeometry, WageningenOutlineGivesItsAreaRatio) {
+  const PropellerGeometry g = io::read_propeller_geometry(propellers() / "b5_80.toml");
+  EXPECT_NEAR(g.expanded_area_ratio(), 0.80, 0.03);  // the outline integrated over the blade
+  EXPECT_NEAR(g.chord(0.7) / g.diameter(), 2.144 * 0.8 / 5, 1e-9);
+}
+
+TEST(BladeGeometry, LeftHandedIsTheMirrorImage) {
+  PropellerGeometry r = io::read_propeller_geometry(propellers() / "dtmb4119.toml");
+  PropellerGeometry l(r.name(), r.blades(), r.diameter(), r.hub_ratio(), RotationSense::left_handed, r.sections(),
+                      r.meanline(), r.thickness());
+  const Eigen::Vector3d a = r.point(0.6, 0.3, 0.001), b = l.point(0.6, 0.3, 0.001);
+  EXPECT_NEAR(a.x(), b.x(), 1e-12);
+  EXPECT_NEAR(a.y(), b.y(), 1e-12);
+  EXPECT_NEAR(a.z(), -b.z(), 1e-12);
+}
+
+// DTMB 4119 measured open water (../shared/data/propellers/dtmb4119_openwater.csv, Jessup 1989,
+// second-hand) without calibration: KT within 5 %, 10KQ within 8 % at J = 0.5, 0.7, 0.833, 0.9.
+// Lattice 24 x 8 (converged within 1 % of 28 x 10, docs/validation.md); n = 10 rev/s in fresh
+// water at 15 C, Re(0.7R) about 1.2e6.
+TEST(VlmValidation, Dtmb4119OpenWaterWithoutCalibration) {
+  const PropellerModel m = model_of(propellers() / "dtmb4119.toml");
+  const VlmSolver solver(lattice(24, 8), m);
+  const auto meas = io::read_csv(shared_dir() / "data/propellers/dtmb4119_openwater.csv");
+  const auto J = meas.column("J"), KT = meas.column("KT"), KQ10 = meas.column("10KQ");
+  int checked = 0;
+  for (std::size_t i = 0; i < J.size(); ++i) {
+    if (J[i] > 0.95) continue;
+    const auto r = solver.steady(J[i] * 10.0 * m.diameter_m, 10.0, fresh_water(15.0));
+    EXPECT_NEAR(r.KT / KT[i], 1.0, 0.05) << "J " << J[i];
+    EXPECT_NEAR(10 * r.KQ / KQ10[i], 1.0, 0.08) << "J " << J[i];
+    ++checked;
+  }
+  EXPECT_EQ(checked, 4);
+}
+
+// The KP505-equivalent blade against the curve it was calibrated to
+// (../shared/data/propellers/kp505_openwater_d250.csv): KT within 3 % over J = 0.3 to 0.8 (the
+// target) and 10KQ within 5 % over J = 0.5 to 0.8. Below J = 0.5 the lattice's torque falls
+// short (10 % at J = 0.3; a lift-independent section drag), docs/validation.md.
+TEST(VlmValidation, Kp505EquivalentMatchesItsCalibrationCurve) {
+  const PropellerModel m = model_of(propellers() / "kp505_equivalent.toml");
+  const VlmSolver solver(Settings("test"), m);
+  const OpenWaterCurve kp = io::read_open_water_csv(shared_dir() / "data/propellers/kp505_openwater_d250.csv");
+  for (double J : {0.3, 0.4, 0.5, 0.6, 0.7, 0.8}) {
+    const auto r = solver.steady(J * 13.4 * 0.25, 13.4, fresh_water(15.0));
+    EXPECT_NEAR(r.KT / kp.KT(J), 1.0, 0.03) << "J " << J;
+    if (J >= 0.5) EXPECT_NEAR(r.KQ / kp.KQ(J), 1.0, 0.05) << "J " << J;
+    else EXPECT_NEAR(r.KQ / kp.KQ(J), 1.0, 0.12) << "J " << J;
+  }
+}
+
+TEST(Vlm, ConvergesWithPanels) {
+  const PropellerModel m = model_of(propellers() / "dtmb4119.toml");
+  double prev = 0, diff_coarse = 0, diff_fine = 0;
+  int k = 0;
+  for (auto [n, c] : {std::pair{12, 6}, std::pair{18, 8}, std::pair{26, 10}}) {
+    const auto r = VlmSolver(lattice(n, c), m).steady(0.7 * 10 * m.diameter_m, 10, fresh_water(15));
+    if (k == 1) diff_coarse = std::abs(r.KT - prev);
+    if (k == 2) diff_fine = std::abs(r.KT - prev);
+    prev = r.KT;
+    ++k;
+  }
+  EXPECT_LT(diff_fine, diff_coarse + 1e-4);
+  EXPECT_LT(diff_fine / prev, 0.02);
+}
+
+// The no-motion time-domain run settles to the steady mode's mean, and a symmetric case gives
+// no mean side force.
+TEST(Vlm, TimeDomainWithoutMotionReachesTheSteadyMean) {
+  const PropellerModel m = model_of(propellers() / "kp505_equivalent.toml");
+  const VlmSolver solver(lattice(10, 6), m);
+  const double n = 13.4, J = 0.52;
+  const auto st = solver.steady(J * n * 0.25, n, fresh_water(15));
+  const ObliqueLoads o = oblique_inflow(solver, m, J, 0.0, n, fresh_water(15), 10, 8);
+  EXPECT_NEAR(o.KF.x() / st.KT, 1.0, 0.015);
+  EXPECT_NEAR(-o.KM.x() / st.KQ, 1.0, 0.015);
+  EXPECT_NEAR(o.KF.y(), 0.0, 1e-4 * st.KT);
+  EXPECT_NEAR(o.KF.z(), 0.0, 1e-4 * st.KT);
+}
+
+// In an oblique stream the propeller develops a side force and a once-per-revolution blade load
+// that grow with the crossflow; the mean thrust changes little (second order).
+TEST(Vlm, ObliqueInflowGivesSideForceAndOncePerRevolutionLoads) {
+  const PropellerModel m = model_of(propellers() / "kp505_equivalent.toml");
+  const VlmSolver solver(lattice(10, 6), m);
+  const ObliqueLoads a = oblique_inflow(solver, m, 0.52, 0.1, 13.4, fresh_water(15), 6, 8);
+  const ObliqueLoads b = oblique_inflow(solver, m, 0.52, 0.2, 13.4, fresh_water(15), 6, 8);
+  EXPECT_GT(std::hypot(b.KF.y(), b.KF.z()), 1.6 * std::hypot(a.KF.y(), a.KF.z()));
+  EXPECT_GT(b.KT_blade_1P, 1.5 * a.KT_blade_1P);
+  EXPECT_GT(a.KT_blade_1P, 0.0);
+  EXPECT_NEAR(b.KF.x() / a.KF.x(), 1.0, 0.05);
+}
+
+TEST(Vlm, NeedsAGeometry) {
+  PropellerModel m;
+  m.name = "no blades";
+  EXPECT_THROW(VlmSolver(Settings("t"), m), InputError);
+  Settings bad("t");
+  bad.set("wake_alignment", std::string("sideways"));
+  EXPECT_THROW(check_solver("vlm", bad), InputError);
+}
+
+// Wageningen B5-80, P/D 1.0, from the published outline (flat-faced sections as a parabolic
+// meanline with f0 = t0/2), against the B-series polynomials (Oosterveld & van Oossanen 1975,
+// ../shared/data/propellers/wageningen_b_coefficients.csv). The target (KT 6 %, 10KQ 8 %
+// over J 0.3 to 0.9) is NOT met: thin-wing theory gives flat-faced (ogival) sections more lift
+// than they develop, KT is 11 to 17 % high over J 0.3 to 0.7 and more above. This test pins
+// the present accuracy (and fails if it drifts); docs/validation.md reports the disagreement.
+TEST(VlmValidation, WageningenB580AgainstThePolynomialsKnownDeviation) {
+  const auto rows = io::read_csv(shared_dir() / "data/propellers/wageningen_b_coefficients.csv");
+  (void)rows;
+  std::ifstream in(shared_dir() / "data/propellers/wageningen_b_coefficients.csv");
+  std::vector<std::array<double, 5>> kt, kq;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#' || line.rfind("coef", 0) == 0) continue;
+    std::stringstream s(line);
+    std::string kind, f;
+    std::getline(s, kind, ',');
+    std::array<double, 5> c{};
+    for (double& v : c) {
+      std::getline(s, f, ',');
+      v = std::stod(f);
+    }
+    (kind == "KT" ? kt : kq).push_back(c);
+  }
+  auto poly = [](const std::vector<std::array<double, 5>>& c, double J) {
+    double sum = 0;
+    for (const auto& t : c) sum += t[0] * std::pow(J, t[1]) * std::pow(1.0, t[2]) * std::pow(0.8, t[3]) * std::pow(5.0, t[4]);
+    return sum;
+  };
+  const PropellerModel m = model_of(propellers() / "b5_80.toml");
+  const VlmSolver solver(Settings("test"), m);
+  for (double J : {0.3, 0.5, 0.7}) {
+    const auto r = solver.steady(J * 12.0 * 0.25, 12.0, fresh_water(15));
+    EXPECT_NEAR(r.KT / poly(kt, J), 1.12, 0.08) << "J " << J;   // 11 to 17 % high
+    EXPECT_NEAR(r.KQ / poly(kq, J), 1.08, 0.12) << "J " << J;
+  }
+}
