@@ -185,8 +185,6 @@ TEST(Vlm, NeedsAGeometry) {
 // than they develop, KT is 11 to 17 % high over J 0.3 to 0.7 and more above. This test pins
 // the present accuracy (and fails if it drifts); docs/validation.md reports the disagreement.
 TEST(VlmValidation, WageningenB580AgainstThePolynomialsKnownDeviation) {
-  const auto rows = io::read_csv(shared_dir() / "data/propellers/wageningen_b_coefficients.csv");
-  (void)rows;
   std::ifstream in(shared_dir() / "data/propellers/wageningen_b_coefficients.csv");
   std::vector<std::array<double, 5>> kt, kq;
   std::string line;
