@@ -9,7 +9,7 @@ using namespace propwave::test;
 
 TEST(Cli, EveryCommandHasHelp) {
   TempDir d;
-  for (const std::string cmd : {"", "selfprop", "run", "verify", "hydrostatics", "rao"}) {
+  for (const std::string cmd : {"", "selfprop", "run", "verify", "hydrostatics", "rao", "geometry", "openwater", "calibrate"}) {
     const auto r = run_cli(cmd + " --help", d);
     EXPECT_EQ(r.rc, 0) << cmd;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << cmd << ": " << r.out;
@@ -184,4 +184,40 @@ TEST(CliBadInput, UnknownHullFileType) {
 TEST(CliBadInput, BadLambdaRange) {
   TempDir d;
   expect_exit_2("rao '" + paper_case().string() + "' --lambda-over-L 2.0:1.0:0.1", {"--lambda-over-L", "STOP >= START"}, d);
+}
+
+TEST(Cli, GeometryWritesAWatertightStl) {
+  TempDir d;
+  const auto stl = d / "dtmb.stl";
+  const auto r = run_cli("geometry '" + (source_dir() / "examples/propellers/dtmb4119.toml").string() + "' --stl '" +
+                             stl.string() + "' --radial 10 --chordwise 12 --format json", d);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j[0]["watertight"], "yes");
+  EXPECT_NEAR(j[0]["AE_A0"].get<double>(), 0.60, 0.02);
+  EXPECT_GT(std::filesystem::file_size(stl), 84u);
+}
+
+TEST(Cli, OpenwaterPrintsTheDocumentedColumns) {
+  TempDir d;
+  const auto r = run_cli("openwater '" + (source_dir() / "examples/propellers/dtmb4119.toml").string() +
+                             "' --solver vlm --J 0.7,0.9 --setting radial_panels=10 --setting chordwise_panels=6 --format csv", d);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_EQ(r.out.substr(0, r.out.find('\n')).rfind("J,KT,KQ,10KQ,eta0", 0), 0u) << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 3);
+}
+
+TEST(CliBadInput, OpenwaterUnknownSetting) {
+  TempDir d;
+  expect_exit_2("openwater '" + (source_dir() / "examples/propellers/dtmb4119.toml").string() + "' --setting radial_pannels=10",
+                {"radial_pannels"}, d);
+}
+
+TEST(CliBadInput, VlmWithoutAGeometry) {
+  TempDir d;
+  auto file = copy_example(d);
+  write_file(file, replace_once(read_file(file), "name = \"quasi-steady\"", "name = \"vlm\""));
+  const auto r = run_cli("run '" + file.string() + "' --out '" + (d / "o").string() + "' -q --no-figures", d);
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.err.find("propeller.geometry"), std::string::npos) << r.err;
 }
