@@ -1,0 +1,264 @@
+#include "propwave/cfd/openfoam_case.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "propwave/core/constants.hpp"
+#include "propwave/core/error.hpp"
+#include "propwave/io/files.hpp"
+#include "propwave/propeller/surface.hpp"
+
+namespace propwave::cfd {
+
+MeshLevel parse_mesh_level(const std::string& s) {
+  if (s == "tiny") return MeshLevel::tiny;
+  if (s == "coarse") return MeshLevel::coarse;
+  if (s == "medium") return MeshLevel::medium;
+  if (s == "fine") return MeshLevel::fine;
+  throw InputError("command line", "--mesh", "\"" + s + "\"", "tiny, coarse, medium or fine");
+}
+
+std::string to_string(MeshLevel m) {
+  switch (m) {
+    case MeshLevel::tiny: return "tiny";
+    case MeshLevel::coarse: return "coarse";
+    case MeshLevel::medium: return "medium";
+    case MeshLevel::fine: return "fine";
+  }
+  return "?";
+}
+
+double cells_per_diameter(MeshLevel m) {
+  switch (m) {
+    case MeshLevel::tiny: return 2.0;
+    case MeshLevel::coarse: return 4.0;
+    case MeshLevel::medium: return 4.0 * mesh_refinement_ratio;
+    case MeshLevel::fine: return 8.0;
+  }
+  return 4.0;
+}
+
+namespace {
+
+std::string header(const std::string& cls, const std::string& object, const std::string& location = "") {
+  return fmt::format(
+      "/*--------------------------------*- C++ -*----------------------------------*\\\n"
+      "  Written by propwave for OpenFOAM v1912 (docs/cfd.md)\n"
+      "\\*---------------------------------------------------------------------------*/\n"
+      "FoamFile\n{{\n    version     2.0;\n    format      ascii;\n    class       {};\n{}    object      {};\n}}\n\n",
+      cls, location.empty() ? "" : fmt::format("    location    \"{}\";\n", location), object);
+}
+
+void put(const std::filesystem::path& p, const std::string& text) { io::write_file_atomic(p, text); }
+
+std::string vec(const Eigen::Vector3d& v) { return fmt::format("({:.9g} {:.9g} {:.9g})", v.x(), v.y(), v.z()); }
+
+std::string stl_ascii(const TriangleMesh& m, const Eigen::Vector3d& shift) {
+  std::string out = "solid propeller\n";
+  for (const auto& t : m.triangles) {
+    const Eigen::Vector3d a = m.vertices[static_cast<std::size_t>(t[0])] + shift, b = m.vertices[static_cast<std::size_t>(t[1])] + shift,
+                          c = m.vertices[static_cast<std::size_t>(t[2])] + shift;
+    Eigen::Vector3d n = (b - a).cross(c - a);
+    if (n.norm() > 0) n.normalize();
+    out += fmt::format(" facet normal {:.6e} {:.6e} {:.6e}\n  outer loop\n   vertex {:.9e} {:.9e} {:.9e}\n   vertex {:.9e} {:.9e} {:.9e}\n"
+                       "   vertex {:.9e} {:.9e} {:.9e}\n  endloop\n endfacet\n",
+                       n.x(), n.y(), n.z(), a.x(), a.y(), a.z(), b.x(), b.y(), b.z(), c.x(), c.y(), c.z());
+  }
+  return out + "endsolid propeller\n";
+}
+
+// Uniform field file with the given boundary conditions.
+std::string field(const std::string& cls, const std::string& name, const std::string& dims,
+                  const std::string& internal, const std::string& boundaries) {
+  return header(cls, name, "0") + fmt::format("dimensions      {};\n\ninternalField   uniform {};\n\nboundaryField\n{{\n{}}}\n",
+                                              dims, internal, boundaries);
+}
+
+}  // namespace
+
+OpenFoamCase write_openfoam_case(const std::filesystem::path& dir, const StudyConfig& cfg,
+                                 const WaveCase& wc, const CaseSpec& spec, const OpenFoamSettings& s) {
+  if (!cfg.propeller.geometry)
+    throw InputError(cfg.case_file.string(), "propeller.geometry", "missing", "a blade geometry file for the CFD surface");
+  const PropellerGeometry& g = *cfg.propeller.geometry;
+  const double D = g.diameter(), R = 0.5 * D, n = wc.operating.n_rps, VA = wc.operating.advance_speed_mps;
+  const double nu = cfg.water.kinematic_viscosity_m2ps, rho = cfg.water.density_kgpm3;
+  const PropellerMotionSpec ms = motion_spec(cfg, wc, spec.motion);
+  const double sgn = ms.sense == RotationSense::right_handed ? 1.0 : -1.0;
+  OpenFoamCase c;
+  c.dir = dir;
+  c.omega = sgn * two_pi * n;
+  c.delta_t = s.degrees_per_step / (360.0 * n);
+  c.end_time = s.end_time_s > 0 ? s.end_time_s : time_grid(cfg, wc).t_end_s;
+  c.steps = static_cast<int>(std::ceil(c.end_time / c.delta_t - 1e-9));
+  std::filesystem::create_directories(dir / "system");
+  std::filesystem::create_directories(dir / "constant/triSurface");
+  std::filesystem::create_directories(dir / "0");
+
+  // Geometry: the propeller in the CFD frame (hub at the origin).
+  put(dir / "constant/triSurface/propeller.stl", stl_ascii(propeller_surface(g, 24, 24), Eigen::Vector3d::Zero()));
+
+  // Background box: 2 D ahead, 4 D behind, 1.5 D to each side.
+  const double h = D / cells_per_diameter(s.mesh);
+  const Eigen::Vector3d lo(-4.0 * D, -1.5 * D, -1.5 * D), hi(2.0 * D, 1.5 * D, 1.5 * D);
+  const int nx = static_cast<int>(std::ceil((hi.x() - lo.x()) / h)), ny = static_cast<int>(std::ceil((hi.y() - lo.y()) / h));
+  put(dir / "system/blockMeshDict",
+      header("dictionary", "blockMeshDict", "system") +
+          fmt::format("scale 1;\n\nvertices\n(\n    ({0} {1} {2}) ({3} {1} {2}) ({3} {4} {2}) ({0} {4} {2})\n"
+                      "    ({0} {1} {5}) ({3} {1} {5}) ({3} {4} {5}) ({0} {4} {5})\n);\n\n"
+                      "blocks\n(\n    hex (0 1 2 3 4 5 6 7) ({6} {7} {7}) simpleGrading (1 1 1)\n);\n\n"
+                      "boundary\n(\n    inlet  {{ type patch; faces ((1 2 6 5)); }}\n    outlet {{ type patch; faces ((0 4 7 3)); }}\n"
+                      "    sides  {{ type patch; faces ((0 1 5 4) (3 7 6 2) (0 3 2 1) (4 5 6 7)); }}\n);\n",
+                      lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z(), nx, ny));
+
+  // snappyHexMesh: the propeller surface and the rotating cylinder (cell and face zone "rotor").
+  const int lvl_rotor = s.mesh == MeshLevel::tiny ? 1 : 2;
+  const int lvl_min = s.mesh == MeshLevel::tiny ? 1 : 3, lvl_max = s.mesh == MeshLevel::tiny ? 2 : 4;
+  const double rotor_r = 0.6 * D, rotor_half = 0.3 * D;
+  put(dir / "system/snappyHexMeshDict",
+      header("dictionary", "snappyHexMeshDict", "system") +
+          fmt::format(
+              "castellatedMesh true;\nsnap            true;\naddLayers       false;\n\n"
+              "geometry\n{{\n    propeller.stl\n    {{\n        type triSurfaceMesh;\n        name propeller;\n"
+              "        regions {{ propeller {{ name propeller; }} }}\n    }}\n"
+              "    rotor\n    {{\n        type searchableCylinder;\n        point1 ({0} 0 0);\n        point2 ({1} 0 0);\n        radius {2};\n    }}\n}}\n\n"
+              "castellatedMeshControls\n{{\n    maxLocalCells 2000000;\n    maxGlobalCells 8000000;\n    minRefinementCells 0;\n"
+              "    maxLoadUnbalance 0.10;\n    nCellsBetweenLevels 2;\n    features ();\n"
+              "    refinementSurfaces\n    {{\n        propeller {{ level ({3} {4}); patchInfo {{ type wall; }} }}\n"
+              "        rotor\n        {{\n            level ({5} {5});\n            faceType boundary;\n            cellZone rotor;\n"
+              "            faceZone rotor;\n            cellZoneInside inside;\n        }}\n    }}\n"
+              "    resolveFeatureAngle 30;\n    refinementRegions\n    {{\n        rotor {{ mode inside; levels ((1E15 {5})); }}\n    }}\n"
+              "    locationInMesh ({6} {7} {7});\n    allowFreeStandingZoneFaces false;\n}}\n\n"
+              "snapControls\n{{\n    nSmoothPatch 3;\n    tolerance 4.0;\n    nSolveIter 100;\n    nRelaxIter 5;\n"
+              "    nFeatureSnapIter 10;\n    implicitFeatureSnap true;\n    explicitFeatureSnap false;\n    multiRegionFeatureSnap false;\n}}\n\n"
+              "addLayersControls\n{{\n    relativeSizes true;\n    layers {{ }}\n    expansionRatio 1.0;\n    finalLayerThickness 0.3;\n"
+              "    minThickness 0.1;\n    nGrow 0;\n    featureAngle 30;\n    nRelaxIter 3;\n    nSmoothSurfaceNormals 1;\n"
+              "    nSmoothNormals 3;\n    nSmoothThickness 10;\n    maxFaceThicknessRatio 0.5;\n    maxThicknessToMedialRatio 0.3;\n"
+              "    minMedialAxisAngle 90;\n    nBufferCellsNoExtrude 0;\n    nLayerIter 50;\n}}\n\n"
+              "meshQualityControls\n{{\n    maxNonOrtho 65;\n    maxBoundarySkewness 20;\n    maxInternalSkewness 4;\n    maxConcave 80;\n"
+              "    minVol 1e-15;\n    minTetQuality -1;\n    minArea -1;\n    minTwist 0.01;\n    minDeterminant 0.001;\n"
+              "    minFaceWeight 0.05;\n    minVolRatio 0.01;\n    minTriangleTwist -1;\n    nSmoothScale 4;\n    errorReduction 0.75;\n"
+              "    relaxed {{ maxNonOrtho 75; }}\n}}\n\nmergeTolerance 1e-6;\n",
+              -rotor_half, rotor_half, rotor_r, lvl_min, lvl_max, lvl_rotor, 0.9 * hi.x(), 0.9 * hi.y()));
+
+  // createPatch: the rotor's baffle pair becomes a cyclicAMI pair.
+  put(dir / "system/createPatchDict",
+      header("dictionary", "createPatchDict", "system") +
+          "pointSync false;\n\npatches\n(\n"
+          "    { name AMI1; patchInfo { type cyclicAMI; matchTolerance 0.0001; neighbourPatch AMI2; transform noOrdering; }\n"
+          "      constructFrom patches; patches (rotor); }\n"
+          "    { name AMI2; patchInfo { type cyclicAMI; matchTolerance 0.0001; neighbourPatch AMI1; transform noOrdering; }\n"
+          "      constructFrom patches; patches (rotor_slave); }\n);\n");
+  // topoSet: the stator zone = every cell outside the rotor.
+  put(dir / "system/topoSetDict",
+      header("dictionary", "topoSetDict", "system") +
+          "actions\n(\n    { name stator; type cellSet; action new; source zoneToCell; sourceInfo { name rotor; } }\n"
+          "    { name stator; type cellSet; action invert; }\n"
+          "    { name stator; type cellZoneSet; action new; source setToCellZone; sourceInfo { set stator; } }\n);\n");
+
+  // Motion table (tabulated6DoFMotion): pivot heave and pitch about the pivot, degrees.
+  const Eigen::Vector3d hub0 = ms.hub_position;
+  const Eigen::Vector3d pivot = (ms.pivot == PitchPivot::cg ? ms.cg_position : ms.hub_position) - hub0;
+  const int rows = std::max(2, static_cast<int>(std::ceil(c.end_time / (c.delta_t * 2))) + 2);
+  std::string table = fmt::format("{}\n(\n", rows);
+  for (int i = 0; i < rows; ++i) {
+    const double t = c.end_time * 1.02 * i / (rows - 1);
+    table += fmt::format("({:.9g} ((0 0 {:.9g}) (0 {:.9g} 0)))\n", t, ms.heave.value(t), ms.pitch.value(t) * 180.0 / pi);
+  }
+  table += ")\n";
+  put(dir / "constant/motion.dat", table);
+  const std::string sixdof = fmt::format(
+      "solidBodyMotionFunction tabulated6DoFMotion;\n            tabulated6DoFMotionCoeffs\n            {{\n"
+      "                CofG {};\n                timeDataFileName \"<constant>/motion.dat\";\n            }}", vec(pivot));
+  put(dir / "constant/dynamicMeshDict",
+      header("dictionary", "dynamicMeshDict", "constant") +
+          fmt::format(
+              "dynamicFvMesh dynamicMultiMotionSolverFvMesh;\nmotionSolverLibs (fvMotionSolvers);\n\n"
+              "dynamicMultiMotionSolverFvMeshCoeffs\n{{\n"
+              "    stator\n    {{\n        solver solidBody;\n        cellZone stator;\n        solidBodyCoeffs\n        {{\n            {0}\n        }}\n    }}\n"
+              "    rotor\n    {{\n        solver solidBody;\n        cellZone rotor;\n        solidBodyCoeffs\n        {{\n"
+              "            solidBodyMotionFunction multiMotion;\n            multiMotionCoeffs\n            {{\n"
+              "                // the last motion listed is applied first: the spin, then heave and pitch\n"
+              "                heavePitch\n                {{\n            {0}\n                }}\n"
+              "                spin\n                {{\n                    solidBodyMotionFunction rotatingMotion;\n"
+              "                    rotatingMotionCoeffs {{ origin (0 0 0); axis (1 0 0); omega {1:.9g}; }}\n                }}\n"
+              "            }}\n        }}\n    }}\n}}\n",
+              sixdof, c.omega));
+
+  put(dir / "constant/transportProperties",
+      header("dictionary", "transportProperties", "constant") + fmt::format("transportModel Newtonian;\n\nnu {:.9g};\n", nu));
+  put(dir / "constant/turbulenceProperties",
+      header("dictionary", "turbulenceProperties", "constant") +
+          "simulationType RAS;\n\nRAS\n{\n    RASModel kOmegaSST;\n    turbulence on;\n    printCoeffs on;\n}\n");
+
+  // Fields. The far field keeps the absolute stream while the domain moves.
+  const double k_in = 1.5 * std::pow(s.turbulence_intensity * VA, 2), w_in = k_in / (nu * s.viscosity_ratio);
+  const std::string U_inf = fmt::format("({:.9g} 0 0)", -VA);
+  const std::string ami = "    AMI1 { type cyclicAMI; }\n    AMI2 { type cyclicAMI; }\n";
+  put(dir / "0/U", field("volVectorField", "U", "[0 1 -1 0 0 0 0]", U_inf,
+                         fmt::format("    inlet {{ type fixedValue; value uniform {0}; }}\n    sides {{ type fixedValue; value uniform {0}; }}\n"
+                                     "    outlet {{ type inletOutlet; inletValue uniform {0}; value uniform {0}; }}\n"
+                                     "    propeller {{ type movingWallVelocity; value uniform (0 0 0); }}\n{1}",
+                                     U_inf, ami)));
+  put(dir / "0/p", field("volScalarField", "p", "[0 2 -2 0 0 0 0]", "0",
+                         "    inlet { type zeroGradient; }\n    sides { type zeroGradient; }\n    outlet { type fixedValue; value uniform 0; }\n"
+                         "    propeller { type zeroGradient; }\n" + ami));
+  put(dir / "0/k", field("volScalarField", "k", "[0 2 -2 0 0 0 0]", fmt::format("{:.9g}", k_in),
+                         fmt::format("    inlet {{ type fixedValue; value uniform {0:.9g}; }}\n    sides {{ type fixedValue; value uniform {0:.9g}; }}\n"
+                                     "    outlet {{ type inletOutlet; inletValue uniform {0:.9g}; value uniform {0:.9g}; }}\n"
+                                     "    propeller {{ type kqRWallFunction; value uniform {0:.9g}; }}\n{1}", k_in, ami)));
+  put(dir / "0/omega", field("volScalarField", "omega", "[0 0 -1 0 0 0 0]", fmt::format("{:.9g}", w_in),
+                             fmt::format("    inlet {{ type fixedValue; value uniform {0:.9g}; }}\n    sides {{ type fixedValue; value uniform {0:.9g}; }}\n"
+                                         "    outlet {{ type inletOutlet; inletValue uniform {0:.9g}; value uniform {0:.9g}; }}\n"
+                                         "    propeller {{ type omegaWallFunction; value uniform {0:.9g}; }}\n{1}", w_in, ami)));
+  put(dir / "0/nut", field("volScalarField", "nut", "[0 2 -1 0 0 0 0]", "0",
+                           "    inlet { type calculated; value uniform 0; }\n    sides { type calculated; value uniform 0; }\n"
+                           "    outlet { type calculated; value uniform 0; }\n    propeller { type nutkWallFunction; value uniform 0; }\n" + ami));
+
+  const int write_every = s.write_every_steps > 0 ? s.write_every_steps : std::max(1, c.steps);
+  put(dir / "system/controlDict",
+      header("dictionary", "controlDict", "system") +
+          fmt::format(
+              "application     pimpleFoam;\nstartFrom       latestTime;\nstartTime       0;\nstopAt          endTime;\n"
+              "endTime         {:.9g};\ndeltaT          {:.9g};\nwriteControl    timeStep;\nwriteInterval   {};\npurgeWrite      2;\n"
+              "writeFormat     ascii;\nwritePrecision  10;\nwriteCompression off;\ntimeFormat      general;\ntimePrecision   10;\n"
+              "runTimeModifiable false;\nadjustTimeStep  no;\n\nfunctions\n{{\n    forces\n    {{\n        type forces;\n"
+              "        libs (\"libforces.so\");\n        writeControl timeStep;\n        writeInterval 1;\n        patches (propeller);\n"
+              "        rho rhoInf;\n        rhoInf {:.9g};\n        CofR (0 0 0);\n    }}\n}}\n",
+              c.end_time, c.delta_t, write_every, rho));
+  put(dir / "system/fvSchemes",
+      header("dictionary", "fvSchemes", "system") +
+          "ddtSchemes { default Euler; }\n\ngradSchemes { default Gauss linear; grad(U) cellLimited Gauss linear 1; }\n\n"
+          "divSchemes\n{\n    default none;\n    div(phi,U) Gauss linearUpwind grad(U);\n    div(phi,k) Gauss upwind;\n"
+          "    div(phi,omega) Gauss upwind;\n    div((nuEff*dev2(T(grad(U))))) Gauss linear;\n}\n\n"
+          "laplacianSchemes { default Gauss linear limited corrected 0.33; }\n\ninterpolationSchemes { default linear; }\n\n"
+          "snGradSchemes { default limited corrected 0.33; }\n\nwallDist { method meshWave; }\n");
+  put(dir / "system/fvSolution",
+      header("dictionary", "fvSolution", "system") +
+          "solvers\n{\n    \"pcorr.*\" { solver GAMG; smoother GaussSeidel; tolerance 1e-2; relTol 0; }\n"
+          "    p { solver GAMG; smoother GaussSeidel; tolerance 1e-6; relTol 0.05; }\n    pFinal { $p; relTol 0; }\n"
+          "    \"(U|k|omega)\" { solver smoothSolver; smoother symGaussSeidel; tolerance 1e-6; relTol 0.1; }\n"
+          "    \"(U|k|omega)Final\" { $U; relTol 0; }\n}\n\n"
+          "PIMPLE\n{\n    correctPhi yes;\n    nOuterCorrectors 2;\n    nCorrectors 2;\n    nNonOrthogonalCorrectors 1;\n}\n\n"
+          "relaxationFactors { equations { \".*\" 1; } }\n");
+  put(dir / "system/decomposeParDict",
+      header("dictionary", "decomposeParDict", "system") +
+          fmt::format("numberOfSubdomains {};\n\nmethod hierarchical;\n\nhierarchicalCoeffs\n{{\n    n ({} 1 1);\n    order xyz;\n}}\n",
+                      s.processors, s.processors));
+
+  // What post-processing needs, in one place.
+  nlohmann::json meta{{"case", spec.id}, {"solver", "openfoam-pimpleFoam"}, {"mesh", to_string(s.mesh)},
+                      {"cells_per_diameter", cells_per_diameter(s.mesh)}, {"degrees_per_step", s.degrees_per_step},
+                      {"delta_t", c.delta_t}, {"end_time", c.end_time}, {"n_rps", n}, {"V_A", VA}, {"J", wc.operating.J},
+                      {"D", D}, {"R", R}, {"Z", g.blades()}, {"rho", rho}, {"nu", nu}, {"omega", c.omega},
+                      {"hub0", {hub0.x(), hub0.y(), hub0.z()}}, {"pivot", {pivot.x(), pivot.y(), pivot.z()}},
+                      {"lambda_L", wc.lambda_over_L}, {"H_lambda", wc.H_over_lambda}, {"motion", to_string(spec.motion)},
+                      {"omega_e", wc.wave.omega_e}, {"encounter_period_s", wc.wave.encounter_period_s},
+                      {"startup_periods", cfg.time.startup_periods}, {"encounter_periods", cfg.time.encounter_periods},
+                      {"processors", s.processors}};
+  put(dir / "propwave_case.json", meta.dump(2) + "\n");
+  return c;
+}
+
+}  // namespace propwave::cfd

@@ -1,0 +1,48 @@
+#pragma once
+// An OpenFOAM (ESI v1912) case for one study case: the propeller turning, heaving and pitching
+// in a uniform stream, solved by pimpleFoam with SST k-omega (docs/cfd.md).
+//
+// CFD frame: the ship frame translated to the hub's mean position: x forward along the shaft,
+// y to port, z up; the stream comes from +x at V_A. Meshing: blockMesh background box,
+// snappyHexMesh with the propeller surface (the project's STL) and a rotating cylinder
+// (searchableCylinder, its faces turned into a cyclicAMI pair by createPatch), topoSet for the
+// stator zone. Motion: dynamicMultiMotionSolverFvMesh, the stator zone moved by a generated
+// tabulated6DoFMotion table (heave of the pivot, pitch about it), the rotor zone by the same
+// table after its spin (multiMotion lists the spin last: it is applied first).
+#include <filesystem>
+#include <string>
+
+#include "propwave/study/pipeline.hpp"
+
+namespace propwave::cfd {
+
+enum class MeshLevel { tiny, coarse, medium, fine };
+MeshLevel parse_mesh_level(const std::string& s);  // InputError for an unknown name
+std::string to_string(MeshLevel m);
+
+struct OpenFoamSettings {
+  MeshLevel mesh = MeshLevel::coarse;
+  double degrees_per_step = 2.0;       // shaft rotation per time step
+  double end_time_s = 0;               // 0: the case's startup + analysed encounter periods
+  int processors = 1;                  // decomposeParDict (hierarchical)
+  double turbulence_intensity = 0.01;  // inlet k = 1.5 (I V_A)^2
+  double viscosity_ratio = 10.0;       // inlet omega = k / (nu ratio)
+  int write_every_steps = 0;           // field output; 0: only at the end
+};
+
+// The background cells per diameter of each level; the refinement ratio between coarse,
+// medium and fine is sqrt(2) (same surface refinement levels, finer background).
+double cells_per_diameter(MeshLevel m);
+inline constexpr double mesh_refinement_ratio = 1.41421356237;
+
+struct OpenFoamCase {
+  std::filesystem::path dir;
+  double delta_t = 0, end_time = 0, omega = 0;
+  int steps = 0;
+};
+
+// Writes the whole case into dir (created; existing files replaced).
+OpenFoamCase write_openfoam_case(const std::filesystem::path& dir, const StudyConfig& cfg,
+                                 const WaveCase& wc, const CaseSpec& spec, const OpenFoamSettings& s);
+
+}  // namespace propwave::cfd
