@@ -19,6 +19,7 @@ Action add_rao(CLI::App& app);
 Action add_geometry(CLI::App& app);
 Action add_openwater(CLI::App& app);
 Action add_calibrate(CLI::App& app);
+Action add_cfd(CLI::App& app);
 
 // Shared option: --format table|csv|json.
 void add_format_option(CLI::App& cmd, std::string& format);

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   reg(propwave::app::add_geometry);
   reg(propwave::app::add_openwater);
   reg(propwave::app::add_calibrate);
+  reg(propwave::app::add_cfd);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

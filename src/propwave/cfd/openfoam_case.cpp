@@ -6,6 +6,7 @@
 
 #include "propwave/core/constants.hpp"
 #include "propwave/core/error.hpp"
+#include "propwave/io/case_file.hpp"
 #include "propwave/io/files.hpp"
 #include "propwave/propeller/surface.hpp"
 
@@ -37,6 +38,46 @@ double cells_per_diameter(MeshLevel m) {
     case MeshLevel::fine: return 8.0;
   }
   return 4.0;
+}
+
+CfdCase make_cfd_case(const StudyConfig& cfg, double lambda_over_L, double H_over_lambda, MotionConfig motion,
+                      std::optional<double> open_water_J) {
+  CfdCase c;
+  c.wave = evaluate_wave_case(cfg, lambda_over_L, H_over_lambda);
+  c.spec.motion = motion;
+  c.spec.id = case_id(lambda_over_L, H_over_lambda, motion);
+  if (open_water_J) {
+    const double J = *open_water_J;
+    if (!(J > 0 && J < 2.0)) throw InputError("command line", "--open-water", fmt::format("{}", J), "an advance ratio in (0, 2)");
+    if (motion != MotionConfig::none)
+      throw InputError("command line", "--motion", to_string(motion), "none with --open-water");
+    c.wave.operating.J = J;
+    c.wave.operating.advance_speed_mps = J * c.wave.operating.n_rps * cfg.propeller.diameter_m;
+    c.spec.id = fmt::format("openwater_J{:.3f}", J);
+  }
+  return c;
+}
+
+CfdCaseContext load_cfd_case(const std::filesystem::path& dir) {
+  const std::filesystem::path file = dir / "propwave_case.json";
+  nlohmann::json meta;
+  try {
+    meta = nlohmann::json::parse(io::read_text_file(file));
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(file.string(), "", "malformed JSON", std::string("the file 'cfd setup' wrote (") + e.what() + ")");
+  }
+  try {
+    const auto overrides = meta.at("overrides").get<std::vector<std::string>>();
+    StudyConfig cfg = io::read_case_file(meta.at("case_file").get<std::string>(), overrides);
+    const auto motion = parse_motion_config(meta.at("motion").get<std::string>());
+    if (!motion) throw InputError(file.string(), "motion", meta.at("motion").dump(), "none, heave, pitch or heave+pitch");
+    std::optional<double> J;
+    if (meta.contains("open_water_J")) J = meta.at("open_water_J").get<double>();
+    CfdCase c = make_cfd_case(cfg, meta.at("lambda_L").get<double>(), meta.at("H_lambda").get<double>(), *motion, J);
+    return {std::move(cfg), std::move(c), std::move(meta)};
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(file.string(), "", "missing or mistyped key", std::string("the keys 'cfd setup' writes (") + e.what() + ")");
+  }
 }
 
 namespace {
@@ -77,6 +118,13 @@ std::string field(const std::string& cls, const std::string& name, const std::st
 
 }  // namespace
 
+std::string decompose_par_dict(int processors) {
+  // scotch and metis are stubs in Debian's v1912: hierarchical, split along the shaft.
+  return header("dictionary", "decomposeParDict", "system") +
+         fmt::format("numberOfSubdomains {0};\n\nmethod hierarchical;\n\nhierarchicalCoeffs\n{{\n    n ({0} 1 1);\n    order xyz;\n}}\n",
+                     processors);
+}
+
 OpenFoamCase write_openfoam_case(const std::filesystem::path& dir, const StudyConfig& cfg,
                                  const WaveCase& wc, const CaseSpec& spec, const OpenFoamSettings& s) {
   if (!cfg.propeller.geometry)
@@ -92,9 +140,10 @@ OpenFoamCase write_openfoam_case(const std::filesystem::path& dir, const StudyCo
   c.delta_t = s.degrees_per_step / (360.0 * n);
   c.end_time = s.end_time_s > 0 ? s.end_time_s : time_grid(cfg, wc).t_end_s;
   c.steps = static_cast<int>(std::ceil(c.end_time / c.delta_t - 1e-9));
+  c.end_time = c.steps * c.delta_t;  // a whole number of steps
   std::filesystem::create_directories(dir / "system");
   std::filesystem::create_directories(dir / "constant/triSurface");
-  std::filesystem::create_directories(dir / "0");
+  std::filesystem::create_directories(dir / "0.orig");
 
   // Geometry: the propeller in the CFD frame (hub at the origin).
   put(dir / "constant/triSurface/propeller.stl", stl_ascii(propeller_surface(g, 24, 24), Eigen::Vector3d::Zero()));
@@ -155,16 +204,21 @@ OpenFoamCase write_openfoam_case(const std::filesystem::path& dir, const StudyCo
       header("dictionary", "topoSetDict", "system") +
           "actions\n(\n    { name stator; type cellSet; action new; source zoneToCell; sourceInfo { name rotor; } }\n"
           "    { name stator; type cellSet; action invert; }\n"
-          "    { name stator; type cellZoneSet; action new; source setToCellZone; sourceInfo { set stator; } }\n);\n");
+          "    { name stator; type cellZoneSet; action new; source setToCellZone; sourceInfo { set stator; } }\n"
+          "    // the points of each zone, for 'cfd check-motion'\n"
+          "    { name rotorCells; type cellSet; action new; source zoneToCell; sourceInfo { name rotor; } }\n"
+          "    { name rotorPoints; type pointSet; action new; source cellToPoint; sourceInfo { set rotorCells; option all; } }\n"
+          "    { name statorPoints; type pointSet; action new; source cellToPoint; sourceInfo { set stator; option all; } }\n);\n");
 
   // Motion table (tabulated6DoFMotion): pivot heave and pitch about the pivot, degrees.
   const Eigen::Vector3d hub0 = ms.hub_position;
   const Eigen::Vector3d pivot = (ms.pivot == PitchPivot::cg ? ms.cg_position : ms.hub_position) - hub0;
-  const int rows = std::max(2, static_cast<int>(std::ceil(c.end_time / (c.delta_t * 2))) + 2);
+  const int rows = c.steps + 10;  // one row per time step and some beyond the end
   std::string table = fmt::format("{}\n(\n", rows);
   for (int i = 0; i < rows; ++i) {
-    const double t = c.end_time * 1.02 * i / (rows - 1);
-    table += fmt::format("({:.9g} ((0 0 {:.9g}) (0 {:.9g} 0)))\n", t, ms.heave.value(t), ms.pitch.value(t) * 180.0 / pi);
+    const double t = i * c.delta_t;
+    const Eigen::Vector3d d = Eigen::Vector3d(0, 0, ms.heave.value(t)) + s.drift * t;
+    table += fmt::format("({:.9g} ({} (0 {:.9g} 0)))\n", t, vec(d), ms.pitch.value(t) * 180.0 / pi);
   }
   table += ")\n";
   put(dir / "constant/motion.dat", table);
@@ -194,25 +248,25 @@ OpenFoamCase write_openfoam_case(const std::filesystem::path& dir, const StudyCo
 
   // Fields. The far field keeps the absolute stream while the domain moves.
   const double k_in = 1.5 * std::pow(s.turbulence_intensity * VA, 2), w_in = k_in / (nu * s.viscosity_ratio);
-  const std::string U_inf = fmt::format("({:.9g} 0 0)", -VA);
+  const std::string U_inf = vec(s.stream.value_or(Eigen::Vector3d(-VA, 0, 0)));
   const std::string ami = "    AMI1 { type cyclicAMI; }\n    AMI2 { type cyclicAMI; }\n";
-  put(dir / "0/U", field("volVectorField", "U", "[0 1 -1 0 0 0 0]", U_inf,
+  put(dir / "0.orig/U", field("volVectorField", "U", "[0 1 -1 0 0 0 0]", U_inf,
                          fmt::format("    inlet {{ type fixedValue; value uniform {0}; }}\n    sides {{ type fixedValue; value uniform {0}; }}\n"
                                      "    outlet {{ type inletOutlet; inletValue uniform {0}; value uniform {0}; }}\n"
                                      "    propeller {{ type movingWallVelocity; value uniform (0 0 0); }}\n{1}",
                                      U_inf, ami)));
-  put(dir / "0/p", field("volScalarField", "p", "[0 2 -2 0 0 0 0]", "0",
+  put(dir / "0.orig/p", field("volScalarField", "p", "[0 2 -2 0 0 0 0]", "0",
                          "    inlet { type zeroGradient; }\n    sides { type zeroGradient; }\n    outlet { type fixedValue; value uniform 0; }\n"
                          "    propeller { type zeroGradient; }\n" + ami));
-  put(dir / "0/k", field("volScalarField", "k", "[0 2 -2 0 0 0 0]", fmt::format("{:.9g}", k_in),
+  put(dir / "0.orig/k", field("volScalarField", "k", "[0 2 -2 0 0 0 0]", fmt::format("{:.9g}", k_in),
                          fmt::format("    inlet {{ type fixedValue; value uniform {0:.9g}; }}\n    sides {{ type fixedValue; value uniform {0:.9g}; }}\n"
                                      "    outlet {{ type inletOutlet; inletValue uniform {0:.9g}; value uniform {0:.9g}; }}\n"
                                      "    propeller {{ type kqRWallFunction; value uniform {0:.9g}; }}\n{1}", k_in, ami)));
-  put(dir / "0/omega", field("volScalarField", "omega", "[0 0 -1 0 0 0 0]", fmt::format("{:.9g}", w_in),
+  put(dir / "0.orig/omega", field("volScalarField", "omega", "[0 0 -1 0 0 0 0]", fmt::format("{:.9g}", w_in),
                              fmt::format("    inlet {{ type fixedValue; value uniform {0:.9g}; }}\n    sides {{ type fixedValue; value uniform {0:.9g}; }}\n"
                                          "    outlet {{ type inletOutlet; inletValue uniform {0:.9g}; value uniform {0:.9g}; }}\n"
                                          "    propeller {{ type omegaWallFunction; value uniform {0:.9g}; }}\n{1}", w_in, ami)));
-  put(dir / "0/nut", field("volScalarField", "nut", "[0 2 -1 0 0 0 0]", "0",
+  put(dir / "0.orig/nut", field("volScalarField", "nut", "[0 2 -1 0 0 0 0]", "0",
                            "    inlet { type calculated; value uniform 0; }\n    sides { type calculated; value uniform 0; }\n"
                            "    outlet { type calculated; value uniform 0; }\n    propeller { type nutkWallFunction; value uniform 0; }\n" + ami));
 
@@ -221,7 +275,7 @@ OpenFoamCase write_openfoam_case(const std::filesystem::path& dir, const StudyCo
       header("dictionary", "controlDict", "system") +
           fmt::format(
               "application     pimpleFoam;\nstartFrom       latestTime;\nstartTime       0;\nstopAt          endTime;\n"
-              "endTime         {:.9g};\ndeltaT          {:.9g};\nwriteControl    timeStep;\nwriteInterval   {};\npurgeWrite      2;\n"
+              "endTime         {:.9g};\ndeltaT          {:.9g};\nwriteControl    timeStep;\nwriteInterval   {};\npurgeWrite      0;\n"
               "writeFormat     ascii;\nwritePrecision  10;\nwriteCompression off;\ntimeFormat      general;\ntimePrecision   10;\n"
               "runTimeModifiable false;\nadjustTimeStep  no;\n\nfunctions\n{{\n    forces\n    {{\n        type forces;\n"
               "        libs (\"libforces.so\");\n        writeControl timeStep;\n        writeInterval 1;\n        patches (propeller);\n"
@@ -242,10 +296,7 @@ OpenFoamCase write_openfoam_case(const std::filesystem::path& dir, const StudyCo
           "    \"(U|k|omega)Final\" { $U; relTol 0; }\n}\n\n"
           "PIMPLE\n{\n    correctPhi yes;\n    nOuterCorrectors 2;\n    nCorrectors 2;\n    nNonOrthogonalCorrectors 1;\n}\n\n"
           "relaxationFactors { equations { \".*\" 1; } }\n");
-  put(dir / "system/decomposeParDict",
-      header("dictionary", "decomposeParDict", "system") +
-          fmt::format("numberOfSubdomains {};\n\nmethod hierarchical;\n\nhierarchicalCoeffs\n{{\n    n ({} 1 1);\n    order xyz;\n}}\n",
-                      s.processors, s.processors));
+  put(dir / "system/decomposeParDict", decompose_par_dict(s.processors));
 
   // What post-processing needs, in one place.
   nlohmann::json meta{{"case", spec.id}, {"solver", "openfoam-pimpleFoam"}, {"mesh", to_string(s.mesh)},
@@ -256,7 +307,10 @@ OpenFoamCase write_openfoam_case(const std::filesystem::path& dir, const StudyCo
                       {"lambda_L", wc.lambda_over_L}, {"H_lambda", wc.H_over_lambda}, {"motion", to_string(spec.motion)},
                       {"omega_e", wc.wave.omega_e}, {"encounter_period_s", wc.wave.encounter_period_s},
                       {"startup_periods", cfg.time.startup_periods}, {"encounter_periods", cfg.time.encounter_periods},
-                      {"processors", s.processors}};
+                      {"processors", s.processors}, {"rotor_radius", rotor_r}, {"rotor_half_length", rotor_half},
+                      {"steps", c.steps}, {"drift", {s.drift.x(), s.drift.y(), s.drift.z()}}};
+  if (s.stream) meta["stream"] = {s.stream->x(), s.stream->y(), s.stream->z()};
+  meta.update(s.provenance);
   put(dir / "propwave_case.json", meta.dump(2) + "\n");
   return c;
 }

@@ -9,8 +9,12 @@
 // stator zone. Motion: dynamicMultiMotionSolverFvMesh, the stator zone moved by a generated
 // tabulated6DoFMotion table (heave of the pivot, pitch about it), the rotor zone by the same
 // table after its spin (multiMotion lists the spin last: it is applied first).
+#include <Eigen/Core>
 #include <filesystem>
+#include <optional>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "propwave/study/pipeline.hpp"
 
@@ -28,6 +32,12 @@ struct OpenFoamSettings {
   double turbulence_intensity = 0.01;  // inlet k = 1.5 (I V_A)^2
   double viscosity_ratio = 10.0;       // inlet omega = k / (nu ratio)
   int write_every_steps = 0;           // field output; 0: only at the end
+  // Checks of the moving-domain boundaries (docs/cfd.md): the whole domain translating at a
+  // constant velocity on top of the case's motion, and an absolute stream other than
+  // (-V_A, 0, 0). Both in the CFD frame [m/s].
+  Eigen::Vector3d drift{0, 0, 0};
+  std::optional<Eigen::Vector3d> stream;
+  nlohmann::json provenance = nlohmann::json::object();  // merged into propwave_case.json
 };
 
 // The background cells per diameter of each level; the refinement ratio between coarse,
@@ -40,6 +50,24 @@ struct OpenFoamCase {
   double delta_t = 0, end_time = 0, omega = 0;
   int steps = 0;
 };
+
+// The study case a CFD case stands for: the wave case at (lambda/L, H/lambda) and motion; with
+// open_water_J the propeller only turns at the case's n with V_A = J n D (id "openwater_J<J>").
+struct CfdCase {
+  WaveCase wave;
+  CaseSpec spec;
+};
+CfdCase make_cfd_case(const StudyConfig& cfg, double lambda_over_L, double H_over_lambda, MotionConfig motion,
+                      std::optional<double> open_water_J);
+// The same, from a case folder's propwave_case.json (re-reads the study case file it names).
+struct CfdCaseContext {
+  StudyConfig cfg;
+  CfdCase c;
+  nlohmann::json meta;
+};
+CfdCaseContext load_cfd_case(const std::filesystem::path& dir);
+
+std::string decompose_par_dict(int processors);
 
 // Writes the whole case into dir (created; existing files replaced).
 OpenFoamCase write_openfoam_case(const std::filesystem::path& dir, const StudyConfig& cfg,

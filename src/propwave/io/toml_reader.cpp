@@ -145,7 +145,6 @@ std::string TomlSection::choice(const std::string& key, const std::vector<std::s
   fail(key, "\"" + v + "\"", expected);
 }
 
-namespace {
 std::optional<double> parse_fraction(const std::string& s) {
   const auto slash = s.find('/');
   auto parse = [](const std::string& t) -> std::optional<double> {
@@ -159,7 +158,6 @@ std::optional<double> parse_fraction(const std::string& s) {
   if (!a || !b || *b == 0.0) return std::nullopt;
   return *a / *b;
 }
-}  // namespace
 
 double TomlSection::fraction_or(const std::string& key, double fallback, const std::string& expected) {
   const toml::node* n = node(key);

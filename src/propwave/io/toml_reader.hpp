@@ -80,4 +80,7 @@ TomlSection open_toml(const std::filesystem::path& path,
 
 std::string node_text(const toml::node& n);
 
+// A number or a fraction "A/B" (steepness 1/60); nullopt when it is neither.
+std::optional<double> parse_fraction(const std::string& s);
+
 }  // namespace propwave::io

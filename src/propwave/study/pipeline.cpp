@@ -23,7 +23,7 @@ std::optional<MotionConfig> parse_motion_config(const std::string& s) {
   if (s == "none") return MotionConfig::none;
   if (s == "heave") return MotionConfig::heave;
   if (s == "pitch") return MotionConfig::pitch;
-  if (s == "heave+pitch" || s == "pitch+heave") return MotionConfig::heave_pitch;
+  if (s == "heave+pitch" || s == "pitch+heave" || s == "heave_pitch") return MotionConfig::heave_pitch;
   return std::nullopt;
 }
 
@@ -130,8 +130,15 @@ CaseResult run_case(const StudyConfig& cfg, const WaveCase& wc, const CaseSpec& 
   const StreamWithWaves inflow(wc.operating.advance_speed_mps, orbital);
   const SolverRequest rq{cfg.propeller, kin, inflow, cfg.water, wc.operating.n_rps,
                          wc.operating.advance_speed_mps, time_grid(cfg, wc)};
-  SolverResult sr = solver.run(rq);
+  CaseResult r = summarize_case(cfg, wc, spec, solver.run(rq), solver.name());
+  r.summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
 
+CaseResult summarize_case(const StudyConfig& cfg, const WaveCase& wc, const CaseSpec& spec,
+                          SolverResult sr, const std::string& solver_name,
+                          std::optional<AnalysisWindow> window) {
+  const PropellerKinematics kin(motion_spec(cfg, wc, spec.motion));
   CaseResult r;
   r.history = std::move(sr.history);
   const auto& h = r.history;
@@ -146,9 +153,15 @@ CaseResult run_case(const StudyConfig& cfg, const WaveCase& wc, const CaseSpec& 
   const double kt_scale = 1.0 / (rho * n * n * std::pow(D, 4));
   const double kq_scale = 1.0 / (rho * n * n * std::pow(D, 5));
   const std::vector<double> T = h.thrust(), Q = h.torque(cfg.propeller.sense);
-  const AnalysisWindow win = analysis_window(cfg, wc);
+  const AnalysisWindow win = window.value_or(analysis_window(cfg, wc));
   const double w_e = wc.wave.omega_e, w_b = two_pi * cfg.propeller.blades * n;
-  const std::vector<double> omegas{w_e, 2 * w_e, w_b};
+  // A window shorter than an encounter period cannot tell the encounter harmonics from the
+  // mean (short CFD runs): they are fitted at the blade rate only and reported as 0.
+  const bool encounter_resolved = w_e * (win.t_end_s - win.t_start_s) >= two_pi * (1 - 1e-9);
+  const double w_enc = encounter_resolved ? w_e : w_b;
+  if (!encounter_resolved)
+    sr.warnings.push_back("analysis window shorter than an encounter period: encounter harmonics not computed (0)");
+  const std::vector<double> omegas{w_enc, 2 * w_enc, w_b};
   const HarmonicFit fT = fit_harmonics(h.t, T, win, omegas);
   const HarmonicFit fQ = fit_harmonics(h.t, Q, win, omegas);
   std::vector<double> Fy, Fz;
@@ -156,14 +169,14 @@ CaseResult run_case(const StudyConfig& cfg, const WaveCase& wc, const CaseSpec& 
     Fy.push_back(f.y());
     Fz.push_back(f.z());
   }
-  const HarmonicFit fFz = fit_harmonics(h.t, Fz, win, {w_e});
+  const HarmonicFit fFz = fit_harmonics(h.t, Fz, win, {w_enc});
 
   CaseSummary& s = r.summary;
   s.id = spec.id;
   s.lambda_over_L = wc.lambda_over_L;
   s.H_over_lambda = wc.H_over_lambda;
   s.motion = spec.motion;
-  s.solver = solver.name();
+  s.solver = solver_name;
   s.J = wc.operating.J;
   s.n_rps = n;
   s.advance_speed_mps = wc.operating.advance_speed_mps;
@@ -174,27 +187,29 @@ CaseResult run_case(const StudyConfig& cfg, const WaveCase& wc, const CaseSpec& 
   s.pitch_amp_rad = kin.spec().pitch.amplitude;
   s.heave_phase_rad = kin.spec().heave.phase;
   s.pitch_phase_rad = kin.spec().pitch.phase;
-  s.hub_heave_amp_m = fit_harmonics(h.t, r.hub_z, win, {w_e}).components[0].amplitude;
+  s.hub_heave_amp_m = kin.spec().heave.amplitude;
+  if (encounter_resolved) s.hub_heave_amp_m = fit_harmonics(h.t, r.hub_z, win, {w_e}).components[0].amplitude;
   s.T_mean_N = window_mean(h.t, T, win);
   s.Q_mean_Nm = window_mean(h.t, Q, win);
   s.KT_mean = s.T_mean_N * kt_scale;
   s.KQ_mean = s.Q_mean_Nm * kq_scale;
   s.eta_mean = s.J * s.KT_mean / (two_pi * s.KQ_mean);  // method.md step 6, nominal J
-  s.KT_amp_enc = fT.components[0].amplitude * kt_scale;
-  s.KQ_amp_enc = fQ.components[0].amplitude * kq_scale;
-  s.KT_phase_enc = fT.components[0].phase_lag;
-  s.KQ_phase_enc = fQ.components[0].phase_lag;
-  s.KT_amp_2enc = fT.components[1].amplitude * kt_scale;
-  s.KQ_amp_2enc = fQ.components[1].amplitude * kq_scale;
+  if (encounter_resolved) {
+    s.KT_amp_enc = fT.components[0].amplitude * kt_scale;
+    s.KQ_amp_enc = fQ.components[0].amplitude * kq_scale;
+    s.KT_phase_enc = fT.components[0].phase_lag;
+    s.KQ_phase_enc = fQ.components[0].phase_lag;
+    s.KT_amp_2enc = fT.components[1].amplitude * kt_scale;
+    s.KQ_amp_2enc = fQ.components[1].amplitude * kq_scale;
+  }
   s.KT_amp_blade = fT.components[2].amplitude * kt_scale;
   s.KQ_amp_blade = fQ.components[2].amplitude * kq_scale;
   s.Fy_mean_N = window_mean(h.t, Fy, win);
   s.Fz_mean_N = window_mean(h.t, Fz, win);
-  s.Fz_amp_enc_N = fFz.components[0].amplitude;
+  if (encounter_resolved) s.Fz_amp_enc_N = fFz.components[0].amplitude;
   s.warnings = std::move(sr.warnings);
   for (double v : {s.KT_mean, s.KQ_mean, s.eta_mean, s.KT_amp_enc, s.KQ_amp_enc})
     if (!std::isfinite(v)) throw NumericalError("case " + spec.id + ": non-finite result");
-  s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
 

@@ -1,4 +1,5 @@
 #pragma once
+#include <optional>
 // The method's steps for one study, as values in and values out (method.md section 2).
 #include <string>
 #include <vector>
@@ -72,5 +73,11 @@ struct CaseResult {
 
 CaseResult run_case(const StudyConfig& cfg, const WaveCase& wc, const CaseSpec& spec,
                     const PropellerSolver& solver);
+// The summary row and sampled motions of a solver's force history (shaft frame, moments about
+// the hub): what run_case does after the solver, shared with external solvers (cfd post).
+// The window defaults to the study's (analysis_window).
+CaseResult summarize_case(const StudyConfig& cfg, const WaveCase& wc, const CaseSpec& spec,
+                          SolverResult result, const std::string& solver_name,
+                          std::optional<AnalysisWindow> window = std::nullopt);
 
 }  // namespace propwave
