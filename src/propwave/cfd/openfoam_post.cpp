@@ -63,7 +63,7 @@ VectorSeries read_forces(const fs::path& case_dir, const std::string& name) {
   std::map<double, Eigen::Vector3d> merged;
   for (const auto& [t0, file] : starts) {
     const VectorSeries s = parse_forces_file(io::read_text_file(file), file.string());
-    merged.erase(merged.lower_bound(t0), merged.end());
+    merged.erase(merged.upper_bound(t0 + 1e-9 * std::max(1.0, t0)), merged.end());  // rows after the restart time
     for (std::size_t i = 0; i < s.t.size(); ++i) merged[s.t[i]] = s.v[i];
   }
   VectorSeries out;

@@ -1,0 +1,343 @@
+// The OpenFOAM path: the case writer, the forces and points readers, the frame transfer at the
+// file boundary, and (where OpenFOAM is installed, as in CI) a smoke run of a tiny case.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <unistd.h>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "propwave/cfd/openfoam_case.hpp"
+#include "propwave/cfd/openfoam_post.hpp"
+#include "propwave/cfd/openfoam_run.hpp"
+#include "propwave/core/constants.hpp"
+#include "propwave/core/error.hpp"
+#include "propwave/io/case_file.hpp"
+#include "propwave/io/csv.hpp"
+#include "propwave/kinematics/propeller_motion.hpp"
+#include "test_support.hpp"
+
+using namespace propwave;
+using namespace propwave::test;
+
+namespace {
+
+std::filesystem::path vlm_case() { return example_dir() / "vlm.toml"; }
+
+// A case folder written by the library, as 'cfd setup' would.
+cfd::OpenFoamCase write_case(const std::filesystem::path& dir, MotionConfig m, cfd::OpenFoamSettings s = {},
+                             std::vector<std::string> overrides = {}) {
+  const StudyConfig cfg = io::read_case_file(vlm_case(), overrides);
+  const cfd::CfdCase c = cfd::make_cfd_case(cfg, 1.15, 1.0 / 60.0, m, std::nullopt);
+  s.provenance = {{"case_file", vlm_case().string()}, {"overrides", overrides}};
+  return cfd::write_openfoam_case(dir, cfg, c.wave, c.spec, s);
+}
+
+bool have_openfoam() { return std::system("command -v blockMesh > /dev/null 2>&1 && command -v pimpleFoam > /dev/null 2>&1") == 0; }
+
+std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+
+}  // namespace
+
+TEST(CfdCase, WritesEveryDictionaryWithTheStatedTimeStep) {
+  TempDir d;
+  cfd::OpenFoamSettings s;
+  s.mesh = cfd::MeshLevel::tiny;
+  s.degrees_per_step = 5.0;
+  s.end_time_s = 0.05;
+  const cfd::OpenFoamCase c = write_case(d.path(), MotionConfig::heave_pitch, s);
+  for (const char* f : {"system/blockMeshDict", "system/snappyHexMeshDict", "system/createPatchDict", "system/topoSetDict",
+                        "system/controlDict", "system/fvSchemes", "system/fvSolution", "system/decomposeParDict",
+                        "constant/dynamicMeshDict", "constant/motion.dat", "constant/transportProperties",
+                        "constant/turbulenceProperties", "constant/triSurface/propeller.stl", "0.orig/U", "0.orig/p",
+                        "0.orig/k", "0.orig/omega", "0.orig/nut", "propwave_case.json"})
+    EXPECT_TRUE(std::filesystem::exists(d / f)) << f;
+  const auto meta = nlohmann::json::parse(read_file(d / "propwave_case.json"));
+  const double n = meta.at("n_rps").get<double>();
+  EXPECT_NEAR(c.delta_t, 5.0 / (360.0 * n), 1e-15);
+  EXPECT_NEAR(c.end_time, c.steps * c.delta_t, 1e-12);
+  EXPECT_GE(c.end_time, 0.05);
+  EXPECT_NE(read_file(d / "system/controlDict").find(fmt::format("deltaT          {:.9g};", c.delta_t)), std::string::npos);
+  // Spin last in the rotor's multiMotion (applied first), about +x for a right-handed propeller.
+  const std::string dyn = read_file(d / "constant/dynamicMeshDict");
+  ASSERT_NE(dyn.find("heavePitch"), std::string::npos);
+  EXPECT_LT(dyn.find("heavePitch\n"), dyn.find("spin\n"));
+  EXPECT_NE(dyn.find(fmt::format("omega {:.9g};", two_pi * n)), std::string::npos);
+  // The far field holds the absolute stream (-V_A, 0, 0): fixed on inlet and sides.
+  const std::string U = read_file(d / "0.orig/U");
+  const std::string stream = fmt::format("({:.9g} 0 0)", -meta.at("V_A").get<double>());
+  EXPECT_NE(U.find("sides { type fixedValue; value uniform " + stream), std::string::npos) << U;
+}
+
+TEST(CfdCase, MotionTableIsThePipelineKinematics) {
+  TempDir d;
+  cfd::OpenFoamSettings s;
+  s.end_time_s = 0.2;
+  s.degrees_per_step = 10;
+  write_case(d.path(), MotionConfig::heave_pitch, s);
+  const StudyConfig cfg = io::read_case_file(vlm_case());
+  const WaveCase wc = evaluate_wave_case(cfg, 1.15, 1.0 / 60.0);
+  const PropellerKinematics kin(motion_spec(cfg, wc, MotionConfig::heave_pitch));
+  // rows "(t ((dx dy dz) (rx ry rz)))", rotations in degrees
+  const std::string table = read_file(d / "constant/motion.dat");
+  std::istringstream in(table);
+  std::string line;
+  int rows = 0;
+  while (std::getline(in, line)) {
+    if (line.rfind("((", 0) == 0 || line.find("((") == std::string::npos) continue;
+    for (char& ch : line)
+      if (ch == '(' || ch == ')') ch = ' ';
+    std::istringstream ls(line);
+    double t, dx, dy, dz, rx, ry, rz;
+    ASSERT_TRUE(static_cast<bool>(ls >> t >> dx >> dy >> dz >> rx >> ry >> rz)) << line;
+    const PropellerState st = kin.at(t);
+    EXPECT_NEAR(dz, st.heave_m, 1e-8) << t;
+    EXPECT_NEAR(ry, st.pitch_rad * 180.0 / pi, 1e-7) << t;
+    EXPECT_EQ(dx, 0.0);
+    ++rows;
+  }
+  EXPECT_GT(rows, 20);
+}
+
+TEST(CfdCase, BadSettingsAreInputErrors) {
+  EXPECT_THROW(cfd::parse_mesh_level("huge"), InputError);
+  const StudyConfig cfg = io::read_case_file(vlm_case());
+  EXPECT_THROW(cfd::make_cfd_case(cfg, 1.15, 1.0 / 60, MotionConfig::heave, 0.7), InputError);
+  EXPECT_THROW(cfd::make_cfd_case(cfg, 1.15, 1.0 / 60, MotionConfig::none, -0.1), InputError);
+  const cfd::CfdCase ow = cfd::make_cfd_case(cfg, 1.15, 1.0 / 60, MotionConfig::none, 0.7);
+  EXPECT_EQ(ow.spec.id, "openwater_J0.700");
+  EXPECT_NEAR(ow.wave.operating.advance_speed_mps, 0.7 * ow.wave.operating.n_rps * cfg.propeller.diameter_m, 1e-12);
+}
+
+TEST(CfdPost, ParsesTheV1912ForcesFormat) {
+  const std::string text =
+      "# Force\n# CofR            : (0 0 0)\n#\n"
+      "# Time            \t(total_x total_y total_z)\t(pressure_x pressure_y pressure_z)\t(viscous_x viscous_y viscous_z)\n"
+      "0.002\t(3.19e+01 -3.2e+02 2.99e+03)\t(3.2e+01 -3.2e+02 2.99e+03)\t(-1.1e-01 -8.3e-03 7.4e-01)\n"
+      "0.004 (5.9e+01 3.1e+02 -1.7e+03) (5.9e+01 3.1e+02 -1.7e+03) (-1e-01 1e-02 -5e-02)\n"
+      "0.004 (1 2 3) (1 2 3) (0 0 0)\n"  // a repeated time is dropped
+      "0.006 4 5 6 4 5 6 0 0 0\n";      // older layout without brackets
+  const cfd::VectorSeries s = cfd::parse_forces_file(text, "force.dat");
+  ASSERT_EQ(s.t.size(), 3u);
+  EXPECT_DOUBLE_EQ(s.t[1], 0.004);
+  EXPECT_DOUBLE_EQ(s.v[0].x(), 31.9);
+  EXPECT_DOUBLE_EQ(s.v[1].z(), -1700.0);
+  EXPECT_DOUBLE_EQ(s.v[2].y(), 5.0);
+  try {
+    cfd::parse_forces_file("0.1 (1 2 nan)\n", "force.dat");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where(), "line 1");
+  }
+}
+
+TEST(CfdPost, ARestartReplacesTheEarlierRowsFromItsStart) {
+  TempDir d;
+  std::filesystem::create_directories(d / "postProcessing/forces/0");
+  std::filesystem::create_directories(d / "postProcessing/forces/0.2");
+  write_file(d / "postProcessing/forces/0/force.dat", "0.1 (1 0 0)\n0.2 (2 0 0)\n0.3 (99 0 0)\n");
+  write_file(d / "postProcessing/forces/0.2/force.dat", "0.3 (3 0 0)\n0.4 (4 0 0)\n");
+  const cfd::VectorSeries s = cfd::read_forces(d.path(), "force.dat");
+  ASSERT_EQ(s.t.size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_DOUBLE_EQ(s.v[i].x(), static_cast<double>(i + 1));
+  EXPECT_THROW(cfd::read_forces(d.path(), "moment.dat"), InputError);
+}
+
+TEST(CfdPost, MomentIsMovedToTheHubAndProjectedOnTheShaft) {
+  // A pure thrust T along the pitched shaft through a hub displaced by (0, 0, h): about the
+  // origin it has a moment r x F; about the hub none. Shaft frame: (T, 0, 0).
+  const double T = 100, th = 0.1, h = -0.05;
+  const Eigen::Matrix3d R = rotation_y(th);
+  const Eigen::Vector3d F = R * Eigen::Vector3d(T, 0, 0), hub(0, 0, h);
+  const Eigen::Vector3d torque = R * Eigen::Vector3d(-7, 0, 0);  // about the shaft
+  const Eigen::Vector3d M0 = hub.cross(F) + torque;
+  Eigen::Vector3d Fs, Ms;
+  cfd::to_shaft_frame(F, M0, hub, R, Fs, Ms);
+  EXPECT_NEAR(Fs.x(), T, 1e-12);
+  EXPECT_NEAR(Fs.z(), 0, 1e-12);
+  EXPECT_NEAR(Ms.x(), -7, 1e-12);
+  EXPECT_NEAR(Ms.y(), 0, 1e-12);
+  EXPECT_NEAR(Ms.z(), 0, 1e-12);
+  // bow-down pitch tilts the forward shaft axis downwards
+  EXPECT_LT(F.z(), 0);
+}
+
+TEST(CfdPost, PostProcessingRoundTripsAShaftFrameHistory) {
+  // Forces written the way OpenFOAM writes them (global frame, moments about the fixed
+  // origin) from a known shaft-frame history must come back as that history.
+  TempDir d;
+  cfd::OpenFoamSettings s;
+  s.end_time_s = 0.5;
+  s.degrees_per_step = 10;
+  const cfd::OpenFoamCase c = write_case(d.path(), MotionConfig::heave_pitch, s);
+  const cfd::CfdCaseContext ctx = cfd::load_cfd_case(d.path());
+  const PropellerKinematics kin(motion_spec(ctx.cfg, ctx.c.wave, MotionConfig::heave_pitch));
+  const Eigen::Vector3d hub0 = kin.spec().hub_position;
+  std::filesystem::create_directories(d / "postProcessing/forces/0");
+  std::string ftext = "# Time (total_x total_y total_z) (pressure) (viscous)\n", mtext = ftext;
+  for (int i = 1; i <= c.steps; ++i) {
+    const double t = i * c.delta_t;
+    const PropellerState st = kin.at(t);
+    const Eigen::Vector3d Fs(120 + 5 * std::sin(3 * t), 1, -2), Ms(-8, 0.5, 0.25);  // shaft frame, about the hub
+    const Eigen::Vector3d F = st.shaft_to_ship * Fs;
+    const Eigen::Vector3d M0 = st.shaft_to_ship * Ms + (st.hub - hub0).cross(F);
+    ftext += fmt::format("{:.12g}\t({:.12g} {:.12g} {:.12g})\t(0 0 0)\t(0 0 0)\n", t, F.x(), F.y(), F.z());
+    mtext += fmt::format("{:.12g}\t({:.12g} {:.12g} {:.12g})\t(0 0 0)\t(0 0 0)\n", t, M0.x(), M0.y(), M0.z());
+  }
+  write_file(d / "postProcessing/forces/0/force.dat", ftext);
+  write_file(d / "postProcessing/forces/0/moment.dat", mtext);
+  const cfd::PostResult r = cfd::post_process(d.path());
+  ASSERT_EQ(r.samples, static_cast<std::size_t>(c.steps));
+  for (std::size_t i = 0; i < r.samples; ++i) {
+    const double t = r.result.history.t[i];
+    EXPECT_NEAR(r.result.history.force[i].x(), 120 + 5 * std::sin(3 * t), 1e-6);
+    EXPECT_NEAR(r.result.history.force[i].z(), -2, 1e-6);
+    EXPECT_NEAR(r.result.history.moment[i].x(), -8, 1e-6);
+    EXPECT_NEAR(r.result.history.moment[i].z(), 0.25, 1e-6);
+  }
+  // Right-handed: torque Q = -M_x (docs/conventions.md); the summary row says so.
+  EXPECT_GT(r.result.summary.Q_mean_Nm, 0);
+  EXPECT_EQ(r.result.summary.solver, "openfoam-coarse");
+  const auto csv = io::read_csv(d / "propwave/timeseries.csv");
+  EXPECT_EQ(csv.rows.size(), r.samples);
+  EXPECT_TRUE(std::filesystem::exists(d / "propwave/summary.csv"));
+}
+
+TEST(CfdPost, ReadsOpenFoamPointsAndLabelLists) {
+  const std::string pts =
+      "FoamFile\n{\n    version 2.0;\n    class vectorField;\n}\n// comment\n\n3\n(\n(0 0 0)\n(1 2 3)\n(-1e-3 4 5.5)\n)\n";
+  const auto p = cfd::parse_points_file(pts, "points");
+  ASSERT_EQ(p.size(), 3u);
+  EXPECT_DOUBLE_EQ(p[2].z(), 5.5);
+  const auto l = cfd::parse_label_list_file("FoamFile\n{\n class pointSet;\n}\n4\n(\n0\n2\n5\n7\n)\n", "set");
+  ASSERT_EQ(l.size(), 4u);
+  EXPECT_EQ(l[3], 7);
+  EXPECT_THROW(cfd::parse_points_file("FoamFile\n{\n}\n3\n(\n(0 0 0)\n)\n", "points"), InputError);
+}
+
+TEST(CfdRunLog, LastTimeOfASolverLog) {
+  EXPECT_DOUBLE_EQ(cfd::last_time_in_log("\nTime = 0.1\nx\nTime = 0.25\nCourant\n"), 0.25);
+  EXPECT_DOUBLE_EQ(cfd::last_time_in_log("nothing"), 0.0);
+}
+
+TEST(CliBadInput, CfdSetupAndPost) {
+  TempDir d;
+  auto r = run_cli("cfd setup " + quoted(vlm_case()) + " --case " + quoted(d / "c") + " --drift 1,2", d);
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.err.find("--drift"), std::string::npos) << r.err;
+  r = run_cli("cfd setup " + quoted(vlm_case()) + " --case " + quoted(d / "c") + " --steepness 1/0", d);
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.err.find("--steepness"), std::string::npos) << r.err;
+  r = run_cli("cfd setup " + quoted(vlm_case()) + " --case " + quoted(d / "c") + " --mesh huge", d);
+  EXPECT_EQ(r.rc, 2);
+  r = run_cli("cfd setup " + quoted(paper_case()) + " --case " + quoted(d / "c"), d);  // no blade geometry
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.err.find("propeller.geometry"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(d / "c/system/controlDict"));
+  r = run_cli("cfd post --case " + quoted(d.path()), d);
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.err.find("propwave_case.json"), std::string::npos) << r.err;
+  for (const std::string sub : {"setup", "run", "post", "check-motion"}) {
+    r = run_cli("cfd " + sub + " --help", d);
+    EXPECT_EQ(r.rc, 0) << sub;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub;
+  }
+}
+
+// ---- With OpenFOAM (CI installs it): tiny meshes, a few steps. ----
+
+class CfdSmoke : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!have_openfoam()) GTEST_SKIP() << "OpenFOAM (blockMesh, pimpleFoam) not on PATH";
+  }
+  // setup + run; returns the case folder
+  std::filesystem::path run_case(const std::string& name, const std::string& setup, const std::string& run = "") {
+    const auto dir = d_ / name;
+    auto r = run_cli("cfd setup " + quoted(vlm_case()) + " --case " + quoted(dir) + " --mesh tiny " + setup, d_);
+    EXPECT_EQ(r.rc, 0) << r.err;
+    r = run_cli("cfd run -q --case " + quoted(dir) + " " + run, d_);
+    EXPECT_EQ(r.rc, 0) << r.err << r.out;
+    return dir;
+  }
+  cfd::PostResult post(const std::filesystem::path& dir) { return cfd::post_process(dir); }
+  TempDir d_;
+};
+
+TEST_F(CfdSmoke, MovedMeshFollowsThePipelineKinematics) {
+  // pitch about the CG (the hub heaves by the lever arm and surges), steep wave, large steps
+  const auto dir = run_case("move", "--lambda 1.15 --steepness 1/30 --motion heave+pitch --set motions.pivot=cg "
+                                    "--degrees-per-step 30 --end-time 0.3 --write-every 10",
+                            "--move-mesh");
+  const auto r = run_cli("cfd check-motion --format csv --tolerance 1e-6 --case " + quoted(dir), d_);
+  EXPECT_EQ(r.rc, 0) << r.err << r.out;
+  write_file(d_ / "check.csv", r.out);
+  const auto t = io::read_csv(d_ / "check.csv");
+  ASSERT_GE(t.rows.size(), 5u);
+  // the instants checked span real motion: the hub moves by centimetres
+  const auto z = t.column("hub_z_m");
+  EXPECT_GT(*std::max_element(z.begin(), z.end()) - *std::min_element(z.begin(), z.end()), 0.02);
+}
+
+TEST_F(CfdSmoke, SerialAndParallelRunsAgreeAndReadBack) {
+  const std::string common = "--open-water 0.7 --degrees-per-step 10 --revolutions 0.4";
+  const auto serial = run_case("serial", common);
+  const auto parallel = run_case("parallel", common + " --np 2");
+  ASSERT_TRUE(std::filesystem::exists(parallel / "processor1"));
+  const cfd::PostResult a = post(serial), b = post(parallel);
+  ASSERT_EQ(a.samples, b.samples);
+  ASSERT_GE(a.samples, 14u);
+  // (a tiny mesh does not resolve the blades: its forces are only numbers to compare)
+  const double T = std::abs(a.result.summary.T_mean_N), Q = std::abs(a.result.summary.Q_mean_Nm);
+  EXPECT_GT(T, 0.1);
+  EXPECT_NEAR(b.result.summary.T_mean_N, a.result.summary.T_mean_N, 0.02 * T);
+  EXPECT_NEAR(b.result.summary.Q_mean_Nm, a.result.summary.Q_mean_Nm, 0.02 * Q);
+}
+
+TEST_F(CfdSmoke, RestartContinuesFromTheLatestTime) {
+  const auto dir = run_case("restart", "--open-water 0.7 --degrees-per-step 10 --revolutions 0.5 --write-every 6");
+  const cfd::PostResult full = post(dir);
+  // An interruption after the write at step 12: later times and forces gone, then run again.
+  const auto meta = nlohmann::json::parse(read_file(dir / "propwave_case.json"));
+  const double dt = meta.at("delta_t").get<double>();
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    try {
+      const double t = std::stod(e.path().filename().string());
+      if (t > 12.5 * dt) std::filesystem::remove_all(e.path());
+    } catch (const std::exception&) {
+    }
+  }
+  std::filesystem::remove_all(dir / "postProcessing");
+  const auto r = run_cli("cfd run -q --case " + quoted(dir), d_);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const std::string log = read_file(dir / "log.pimpleFoam");
+  EXPECT_NE(log.find("Starting time loop"), std::string::npos);
+  const cfd::VectorSeries f = cfd::read_forces(dir, "force.dat");
+  ASSERT_FALSE(f.t.empty());
+  EXPECT_NEAR(f.t.front(), 13 * dt, 1e-9);  // the second run started after step 12
+  EXPECT_NEAR(f.t.back(), full.result.history.t.back(), 1e-9);
+  EXPECT_EQ(nlohmann::json::parse(read_file(dir / "propwave/runs.json")).size(), 2u);
+}
+
+TEST_F(CfdSmoke, ATranslatingDomainSeesTheCrossflow) {
+  // The whole domain moving up at w in a stream (-V_A, 0, 0) must see what a fixed domain sees
+  // in the stream (-V_A, 0, -w): the far field holds the absolute stream.
+  const StudyConfig cfg = io::read_case_file(vlm_case());
+  const cfd::CfdCase c = cfd::make_cfd_case(cfg, 1.15, 1.0 / 60, MotionConfig::none, 0.7);
+  const double VA = c.wave.operating.advance_speed_mps, w = 0.3 * VA;
+  const std::string common = "--lambda 1.15 --steepness 1/60 --open-water 0.7 --degrees-per-step 10 --revolutions 2";
+  const auto moving = run_case("moving", common + fmt::format(" --drift 0,0,{:.9g}", w));
+  const auto oblique = run_case("oblique", common + fmt::format(" --stream {:.9g},0,{:.9g}", -VA, -w));
+  const auto axial = run_case("axial", common);
+  const cfd::PostResult m = post(moving), o = post(oblique), a = post(axial);  // means over the 2nd revolution
+  const double Fz_o = o.result.summary.Fz_mean_N, Fz_a = a.result.summary.Fz_mean_N;
+  // The crossflow makes a vertical force the axial stream does not (tens of newtons here); the
+  // moving domain must show the same, within the tiny mesh's noise (a few % of that effect;
+  // docs/cfd.md has the check on the coarse mesh).
+  const double effect = std::abs(Fz_o - Fz_a);
+  EXPECT_GT(effect, 5.0);
+  EXPECT_NEAR(m.result.summary.Fz_mean_N, Fz_o, 0.05 * effect);
+  EXPECT_NEAR(m.result.summary.T_mean_N, o.result.summary.T_mean_N, 0.05 * effect);
+}
