@@ -66,7 +66,7 @@ Action add_cfd(CLI::App& app) {
   struct SetupOpts {
     std::string file, dir, motion = "none", mesh = "coarse", drift, stream;
     std::vector<std::string> overrides;
-    std::optional<double> lambda, open_water_J, revolutions, end_time;
+    std::optional<double> lambda, open_water_J, revolutions, end_time, startup_revolutions;
     std::string steepness;
     double degrees = 2.0;
     int np = 1, write_every = 0;
@@ -89,6 +89,10 @@ Action add_cfd(CLI::App& app) {
   setup->add_option("--revolutions", so->revolutions, "Run this many revolutions (default: the case's periods)")
       ->check(CLI::PositiveNumber);
   setup->add_option("--end-time", so->end_time, "Run to this time [s]")->check(CLI::PositiveNumber);
+  setup->add_option("--startup-revolutions", so->startup_revolutions,
+                    "Start-up of this many revolutions before the analysed encounter periods\n"
+                    "(default: the case's [time] startup_periods)")
+      ->check(CLI::PositiveNumber);
   setup->add_option("--np", so->np, "Processors for decomposePar")->check(CLI::Range(1, 1024))->capture_default_str();
   setup->add_option("--write-every", so->write_every, "Write fields every N steps (0: at the end)")
       ->check(CLI::Range(0, 1000000))->capture_default_str();
@@ -163,6 +167,7 @@ Action add_cfd(CLI::App& app) {
         H = *v;
       }
       const cfd::CfdCase c = cfd::make_cfd_case(cfg, lam, H, *motion, so->open_water_J);
+      if (so->startup_revolutions) s.startup_revolutions = *so->startup_revolutions;
       if (so->end_time) s.end_time_s = *so->end_time;
       else if (so->revolutions) s.end_time_s = *so->revolutions / c.wave.operating.n_rps;
       s.provenance = {{"case_file", std::filesystem::absolute(so->file).string()},

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # The recorded OpenFOAM validation runs of docs/cfd.md (needs a release build and openfoam).
 #   scripts/cfd-validation.sh openwater   KP505-equivalent open water at J = 0.7, coarse and medium
+#   scripts/cfd-validation.sh crossflow   coarse, J = 0.7 at 1.15 / 1/60: the domain moving up at
+#                                         0.3 V_A against a fixed domain in the oblique stream
 #   scripts/cfd-validation.sh motion      reference case 1.15 / 1/60, coarse, none and heave+pitch
 # The two cases of each stage run at once, one core each. Results: out/cfd/<case>/propwave/,
 # costs: out/cfd/<case>/propwave/runs.json; the tables of docs/cfd.md come from these files.
@@ -23,11 +25,22 @@ case "${1:-}" in
     one ow_J0.70_coarse --open-water 0.7 --mesh coarse --revolutions 6 &
     one ow_J0.70_medium --open-water 0.7 --mesh medium --revolutions 6 &
     wait ;;
+  crossflow)
+    w=( $(python3 -c "import json,subprocess
+va=0.7*13.38226415*0.25
+print(f'{0.3*va:.9g} {-va:.9g} {-0.3*va:.9g}')") )
+    base="--lambda 1.15 --steepness 1/60 --open-water 0.7 --mesh coarse --revolutions 3"
+    one xf_moving_coarse $base --drift 0,0,${w[0]} &
+    one xf_oblique_coarse $base --stream ${w[1]},0,${w[2]} &
+    wait
+    one xf_axial_coarse $base ;;
   motion)
-    # startup 1 encounter period, then 2 analysed (58 revolutions in all)
-    one lam1.15_H1-60_none_coarse --lambda 1.15 --steepness 1/60 --motion none --mesh coarse --set time.encounter_periods=2 &
-    one lam1.15_H1-60_heave_pitch_coarse --lambda 1.15 --steepness 1/60 --motion heave+pitch --mesh coarse --set time.encounter_periods=2 &
+    # start-up of 5 revolutions (the open-water runs settle in one), then 2 encounter periods
+    # analysed: 43.6 revolutions in all
+    m="--lambda 1.15 --steepness 1/60 --mesh coarse --set time.encounter_periods=2 --startup-revolutions 5"
+    one lam1.15_H1-60_none_coarse $m --motion none &
+    one lam1.15_H1-60_heave_pitch_coarse $m --motion heave+pitch &
     wait ;;
-  *) echo "usage: $0 openwater|motion" >&2; exit 2 ;;
+  *) echo "usage: $0 openwater|crossflow|motion" >&2; exit 2 ;;
 esac
 echo "results in $OUT"

@@ -138,7 +138,13 @@ OpenFoamCase write_openfoam_case(const std::filesystem::path& dir, const StudyCo
   c.dir = dir;
   c.omega = sgn * two_pi * n;
   c.delta_t = s.degrees_per_step / (360.0 * n);
-  c.end_time = s.end_time_s > 0 ? s.end_time_s : time_grid(cfg, wc).t_end_s;
+  // The analysed window: the study's, or the encounter periods after a start-up in revolutions.
+  AnalysisWindow window = analysis_window(cfg, wc);
+  if (s.startup_revolutions > 0) {
+    window.t_start_s = s.startup_revolutions / n;
+    window.t_end_s = window.t_start_s + cfg.time.encounter_periods * wc.wave.encounter_period_s;
+  }
+  c.end_time = s.end_time_s > 0 ? s.end_time_s : window.t_end_s;
   c.steps = static_cast<int>(std::ceil(c.end_time / c.delta_t - 1e-9));
   c.end_time = c.steps * c.delta_t;  // a whole number of steps
   std::filesystem::create_directories(dir / "system");
@@ -308,7 +314,7 @@ OpenFoamCase write_openfoam_case(const std::filesystem::path& dir, const StudyCo
                       {"omega_e", wc.wave.omega_e}, {"encounter_period_s", wc.wave.encounter_period_s},
                       {"startup_periods", cfg.time.startup_periods}, {"encounter_periods", cfg.time.encounter_periods},
                       {"processors", s.processors}, {"rotor_radius", rotor_r}, {"rotor_half_length", rotor_half},
-                      {"steps", c.steps}, {"drift", {s.drift.x(), s.drift.y(), s.drift.z()}}};
+                      {"steps", c.steps}, {"analysis_window", {window.t_start_s, window.t_end_s}}, {"drift", {s.drift.x(), s.drift.y(), s.drift.z()}}};
   if (s.stream) meta["stream"] = {s.stream->x(), s.stream->y(), s.stream->z()};
   meta.update(s.provenance);
   put(dir / "propwave_case.json", meta.dump(2) + "\n");

@@ -28,6 +28,9 @@ struct OpenFoamSettings {
   MeshLevel mesh = MeshLevel::coarse;
   double degrees_per_step = 2.0;       // shaft rotation per time step
   double end_time_s = 0;               // 0: the case's startup + analysed encounter periods
+  // > 0: start-up of this many revolutions (the flow develops in a few) instead of the case's
+  // start-up encounter periods; the analysed encounter periods follow it.
+  double startup_revolutions = 0;
   int processors = 1;                  // decomposeParDict (hierarchical)
   double turbulence_intensity = 0.01;  // inlet k = 1.5 (I V_A)^2
   double viscosity_ratio = 10.0;       // inlet omega = k / (nu ratio)

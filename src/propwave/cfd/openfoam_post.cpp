@@ -114,7 +114,9 @@ PostResult post_process(const fs::path& case_dir) {
   // The study's window when the run covers it; otherwise the whole revolutions of the run's
   // second half (stated as a warning in the summary).
   PostResult pr;
-  const AnalysisWindow full = analysis_window(ctx.cfg, ctx.c.wave);
+  AnalysisWindow full = analysis_window(ctx.cfg, ctx.c.wave);
+  if (ctx.meta.contains("analysis_window"))
+    full = {ctx.meta.at("analysis_window").at(0).get<double>(), ctx.meta.at("analysis_window").at(1).get<double>()};
   const double t_last = sr.history.t.back(), n = ctx.c.wave.operating.n_rps;
   if (ctx.meta.contains("open_water_J") || t_last < full.t_end_s * (1 - 1e-9)) {
     const double revs = std::floor(0.5 * t_last * n);
