@@ -279,6 +279,16 @@ TEST_F(CfdSmoke, MovedMeshFollowsThePipelineKinematics) {
   // the instants checked span real motion: the hub moves by centimetres
   const auto z = t.column("hub_z_m");
   EXPECT_GT(*std::max_element(z.begin(), z.end()) - *std::min_element(z.begin(), z.end()), 0.02);
+
+  // The check can fail: the spin reversed in the dictionary is caught.
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (e.path().filename().string().rfind("0.", 0) == 0 && e.path().filename() != "0.orig") std::filesystem::remove_all(e.path());
+  const std::string dyn = read_file(dir / "constant/dynamicMeshDict");
+  write_file(dir / "constant/dynamicMeshDict", replace_once(dyn, "omega ", "omega -"));
+  ASSERT_EQ(run_cli("cfd run -q --move-mesh --case " + quoted(dir), d_).rc, 0);
+  const auto bad = run_cli("cfd check-motion --tolerance 1e-6 --case " + quoted(dir), d_);
+  EXPECT_EQ(bad.rc, 1) << bad.out;
+  EXPECT_NE(bad.err.find("differs from the kinematics"), std::string::npos) << bad.err;
 }
 
 TEST_F(CfdSmoke, SerialAndParallelRunsAgreeAndReadBack) {
