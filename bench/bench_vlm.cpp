@@ -1,0 +1,52 @@
+// Benchmarks of the vortex lattice (docs/benchmarks.md records the numbers).
+//   ./build/release/bench/propwave_bench --benchmark_filter=Vlm
+#include <benchmark/benchmark.h>
+
+#include "propwave/io/case_file.hpp"
+#include "propwave/propeller/vlm_solver.hpp"
+#include "propwave/study/pipeline.hpp"
+
+using namespace propwave;
+
+namespace {
+const StudyConfig& vlm_case() {
+  static const StudyConfig cfg =
+      io::read_case_file(std::string(PROPWAVE_SOURCE_DIR) + "/examples/kcs_kp505/vlm.toml");
+  return cfg;
+}
+const WaveCase& reference_wave() {
+  static const WaveCase wc = evaluate_wave_case(vlm_case(), 1.15, 1.0 / 60.0);
+  return wc;
+}
+}  // namespace
+
+// One steady open-water point of the KP505-equivalent (16 x 8 lattice, aligned wake) at the
+// reference case's J.
+static void BM_VlmSteadyOpenWaterPoint(benchmark::State& st) {
+  const VlmSolver solver(vlm_case().solver_settings, vlm_case().propeller);
+  const auto& op = reference_wave().operating;
+  for (auto _ : st) benchmark::DoNotOptimize(solver.steady(op.advance_speed_mps, op.n_rps, vlm_case().water));
+}
+BENCHMARK(BM_VlmSteadyOpenWaterPoint)->Unit(benchmark::kMillisecond);
+
+// The reference motion case (lambda/L 1.15, H/lambda 1/60, heave + pitch): 1 start-up and 3
+// analysed encounter periods (77 revolutions) at 6 deg a step, time-domain lattice.
+static void BM_VlmMotionCase(benchmark::State& st) {
+  const auto solver = make_solver("vlm", vlm_case().solver_settings, vlm_case().propeller);
+  const CaseSpec spec{"bench", 0, MotionConfig::heave_pitch};
+  for (auto _ : st) benchmark::DoNotOptimize(run_case(vlm_case(), reference_wave(), spec, *solver));
+}
+BENCHMARK(BM_VlmMotionCase)->Unit(benchmark::kSecond)->Iterations(1);
+
+// The same case with the surrogate: the table built once (timed separately), then the case.
+static void BM_VlmSurrogateTable(benchmark::State& st) {
+  for (auto _ : st) benchmark::DoNotOptimize(make_solver("vlm-surrogate", Settings("bench"), vlm_case().propeller));
+}
+BENCHMARK(BM_VlmSurrogateTable)->Unit(benchmark::kSecond)->Iterations(1);
+
+static void BM_VlmSurrogateMotionCase(benchmark::State& st) {
+  const auto solver = make_solver("vlm-surrogate", Settings("bench"), vlm_case().propeller);
+  const CaseSpec spec{"bench", 0, MotionConfig::heave_pitch};
+  for (auto _ : st) benchmark::DoNotOptimize(run_case(vlm_case(), reference_wave(), spec, *solver));
+}
+BENCHMARK(BM_VlmSurrogateMotionCase)->Unit(benchmark::kMillisecond);
