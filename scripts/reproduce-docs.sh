@@ -21,4 +21,13 @@ $B rao examples/kcs_kp505/strip_theory.toml --lambda-over-L 1.0,1.15,1.3 --sigma
 $B run examples/kcs_kp505/strip_theory.toml --out $out/strip --jobs 0 -q --format csv > docs/results/summary_strip_theory.csv
 cp $out/strip/figures/motions.png docs/figures/st_motions.png
 cp $out/strip/figures/sigma_aw.png docs/figures/st_sigma_aw.png
+# The vortex lattice (docs/validation.md section 6): the study (about 30 minutes on two cores),
+# convergence, the surrogate's frequency study and the surrogate study.
+$B run examples/kcs_kp505/vlm.toml --out $out/vlm --jobs 0 -q --no-figures --format csv > docs/results/summary_vlm.csv
+bash scripts/vlm-convergence.sh
+./build/release/bench/propwave_surrogate_study > docs/results/vlm_surrogate_frequency.csv
+$B run examples/kcs_kp505/vlm_surrogate.toml --out $out/vlm_surrogate --jobs 1 -q --no-figures --format csv > docs/results/summary_vlm_surrogate.csv
+$B openwater examples/propellers/dtmb4119.toml --J 0.5,0.7,0.833,0.9 --n 10 --setting radial_panels=24 --format csv > docs/results/vlm_dtmb4119.csv
+$B openwater examples/propellers/b5_80.toml --J 0.3:0.9:0.1 --n 12 --setting radial_panels=24 --format csv > docs/results/vlm_b5_80.csv
+# The OpenFOAM runs (docs/cfd.md) are separate: scripts/cfd-validation.sh (hours).
 echo "docs/results and docs/figures updated"
