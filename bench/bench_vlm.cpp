@@ -9,9 +9,10 @@
 using namespace propwave;
 
 namespace {
+// The reference case with three encounter periods in all (1 start-up + 2 analysed).
 const StudyConfig& vlm_case() {
-  static const StudyConfig cfg =
-      io::read_case_file(std::string(PROPWAVE_SOURCE_DIR) + "/examples/kcs_kp505/vlm.toml");
+  static const StudyConfig cfg = io::read_case_file(std::string(PROPWAVE_SOURCE_DIR) + "/examples/kcs_kp505/vlm.toml",
+                                                    {"time.encounter_periods=2"});
   return cfg;
 }
 const WaveCase& reference_wave() {
@@ -29,8 +30,8 @@ static void BM_VlmSteadyOpenWaterPoint(benchmark::State& st) {
 }
 BENCHMARK(BM_VlmSteadyOpenWaterPoint)->Unit(benchmark::kMillisecond);
 
-// The reference motion case (lambda/L 1.15, H/lambda 1/60, heave + pitch): 1 start-up and 3
-// analysed encounter periods (77 revolutions) at 6 deg a step, time-domain lattice.
+// The reference motion case (lambda/L 1.15, H/lambda 1/60, heave + pitch): 1 start-up and 2
+// analysed encounter periods (58 revolutions) at 6 deg a step, time-domain lattice.
 static void BM_VlmMotionCase(benchmark::State& st) {
   const auto solver = make_solver("vlm", vlm_case().solver_settings, vlm_case().propeller);
   const CaseSpec spec{"bench", 0, MotionConfig::heave_pitch};

@@ -215,3 +215,33 @@ TEST(VlmValidation, WageningenB580AgainstThePolynomialsKnownDeviation) {
     EXPECT_NEAR(r.KQ / poly(kq, J), 1.08, 0.12) << "J " << J;
   }
 }
+
+// The surrogate reproduces its own table: a propeller at rest in a uniform stream at a table
+// node gets the node's loads, and half-way between two crossflow nodes their mean.
+TEST(VlmSurrogate, ReproducesItsTableNodes) {
+  const PropellerModel m = model_of(propellers() / "kp505_equivalent.toml");
+  Settings s = lattice(10, 6);
+  s.set("J_min", 0.5);
+  s.set("J_max", 0.6);
+  s.set("J_step", 0.1);
+  s.set("crossflow_max", 0.2);
+  s.set("crossflow_steps", 1LL);
+  s.set("revolutions", 4.0);
+  s.set("reference_n_rps", 13.4);
+  const VlmSurrogateSolver sur(s, m);
+  ASSERT_EQ(sur.table().size(), 4u);
+  const ObliqueLoads& node = sur.table()[0];  // J 0.5, no crossflow
+  EXPECT_GT(node.KF.x(), 0.2);
+  const double n = 13.4, D = m.diameter_m;
+  PropellerMotionSpec spec;
+  spec.n_rps = n;
+  const PropellerKinematics kin(spec);
+  const StreamWithWaves inflow(0.5 * n * D, std::nullopt);
+  const SolverRequest rq{m, kin, inflow, fresh_water(15), n, 0.5 * n * D, TimeGrid{0.1, 0.01}};
+  const SolverResult r = sur.run(rq);
+  ASSERT_FALSE(r.history.t.empty());
+  const double kt = 1.0 / (fresh_water(15).density_kgpm3 * n * n * std::pow(D, 4));
+  EXPECT_NEAR(r.history.thrust().back() * kt, node.KF.x(), 1e-9);
+  const ObliqueLoads mid = sur.lookup(0.5, 0.1);
+  EXPECT_NEAR(mid.KF.x(), 0.5 * (sur.table()[0].KF.x() + sur.table()[1].KF.x()), 1e-12);
+}

@@ -134,7 +134,9 @@ ObliqueLoads VlmSurrogateSolver::lookup(double J, double mu) const {
   o.J = J;
   o.crossflow = mu;
   const std::size_t k1 = nm > 1 ? k + 1 : k, i1 = J_.size() > 1 ? i + 1 : i;
-  auto blend = [&](auto get) {
+  // The return type is the value's (Vector3d or double), so that no Eigen expression that
+  // refers to the temporaries below outlives them.
+  auto blend = [&](auto get) -> decltype(get(at(0, 0))) {
     return (1 - wi) * ((1 - wk) * get(at(i, k)) + wk * get(at(i, k1))) + wi * ((1 - wk) * get(at(i1, k)) + wk * get(at(i1, k1)));
   };
   o.KF = blend([](const ObliqueLoads& x) { return x.KF; });
