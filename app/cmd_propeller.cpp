@@ -84,14 +84,7 @@ Action add_openwater(CLI::App& app) {
   add_format_option(*cmd, o->format);
   return [o] {
     const auto format = io::parse_output_format(o->format);
-    auto geometry = std::make_shared<PropellerGeometry>(io::read_propeller_geometry(o->file));
-    PropellerModel model;
-    model.name = geometry->name();
-    model.diameter_m = geometry->diameter();
-    model.blades = geometry->blades();
-    model.pitch_ratio = geometry->pitch_ratio_07();
-    model.sense = geometry->sense();
-    model.geometry = geometry;
+    const PropellerModel model = blade_model(std::make_shared<PropellerGeometry>(io::read_propeller_geometry(o->file)));
     Settings settings("command line --setting");
     for (const auto& kv : o->settings) {
       const auto eq = kv.find('=');
@@ -108,7 +101,7 @@ Action add_openwater(CLI::App& app) {
     const VlmSolver solver(settings, model);
     settings.finish();
     const Water water = fresh_water(o->temperature);
-    const double D = geometry->diameter(), n = o->n, kt = water.density_kgpm3 * n * n * std::pow(D, 4);
+    const double D = model.diameter_m, n = o->n, kt = water.density_kgpm3 * n * n * std::pow(D, 4);
     io::ResultTable t;
     const bool time = o->solver == "vlm-time";
     t.columns = {"J", "KT", "KQ", "10KQ", "eta0"};
@@ -120,7 +113,7 @@ Action add_openwater(CLI::App& app) {
         t.add({J, r.KT, r.KQ, 10 * r.KQ, r.eta0, r.KT_viscous, 10 * r.KQ_viscous});
       } else {
         const ObliqueLoads r = oblique_inflow(solver, model, J, o->crossflow, n, water, o->revolutions, o->degrees);
-        const double KT = r.KF.x(), KQ = -(geometry->sense() == RotationSense::right_handed ? 1.0 : -1.0) * r.KM.x();
+        const double KT = r.KF.x(), KQ = -(model.sense == RotationSense::right_handed ? 1.0 : -1.0) * r.KM.x();
         t.add({J, KT, KQ, 10 * KQ, J * KT / (two_pi * KQ), o->crossflow, r.KF.y(), r.KF.z(), r.KM.y(), r.KM.z(), r.KT_blade_1P});
       }
     }
@@ -166,17 +159,11 @@ Action add_calibrate(CLI::App& app) {
     const double lo = std::stod(o->range.substr(0, colon)), hi = std::stod(o->range.substr(colon + 1));
     const Water water = fresh_water(15.0);
     auto evaluate = [&](double pf, double cf, std::vector<vlm::SteadyResult>* out) {
-      auto g = std::make_shared<PropellerGeometry>(base.scaled(pf, cf));
-      PropellerModel m;
-      m.name = g->name();
-      m.diameter_m = g->diameter();
-      m.blades = g->blades();
-      m.sense = g->sense();
-      m.geometry = g;
+      const PropellerModel m = blade_model(std::make_shared<PropellerGeometry>(base.scaled(pf, cf)));
       const VlmSolver solver(Settings("calibrate"), m);
       double sum = 0;
       for (double J : Js) {
-        const vlm::SteadyResult r = solver.steady(J * o->n * g->diameter(), o->n, water);
+        const vlm::SteadyResult r = solver.steady(J * o->n * m.diameter_m, o->n, water);
         const double w = (J >= lo - 1e-9 && J <= hi + 1e-9) ? 1.0 : 0.25;
         const double ekt = r.KT / target.KT(J) - 1.0, ekq = r.KQ / target.KQ(J) - 1.0;
         sum += w * (ekt * ekt + ekq * ekq);

@@ -17,13 +17,7 @@ using namespace propwave;
 
 int main(int argc, char** argv) {
   const std::string file = argc > 1 ? argv[1] : std::string(PROPWAVE_SOURCE_DIR) + "/examples/propellers/kp505_equivalent.toml";
-  auto g = std::make_shared<PropellerGeometry>(io::read_propeller_geometry(file));
-  PropellerModel m;
-  m.name = g->name();
-  m.diameter_m = g->diameter();
-  m.blades = g->blades();
-  m.sense = g->sense();
-  m.geometry = g;
+  const PropellerModel m = blade_model(std::make_shared<PropellerGeometry>(io::read_propeller_geometry(file)));
   const double n = 13.38, J = 0.52, D = m.diameter_m, mu = 0.1;
   const Water w = fresh_water(15.0);
   Settings st("study");

@@ -22,14 +22,7 @@ namespace {
 std::filesystem::path propellers() { return source_dir() / "examples/propellers"; }
 
 PropellerModel model_of(const std::filesystem::path& file) {
-  auto g = std::make_shared<PropellerGeometry>(io::read_propeller_geometry(file));
-  PropellerModel m;
-  m.name = g->name();
-  m.diameter_m = g->diameter();
-  m.blades = g->blades();
-  m.sense = g->sense();
-  m.geometry = g;
-  return m;
+  return blade_model(std::make_shared<PropellerGeometry>(io::read_propeller_geometry(file)));
 }
 
 Settings lattice(int radial, int chordwise) {

@@ -3,10 +3,23 @@
 #include <cmath>
 
 #include "propwave/core/error.hpp"
+#include "propwave/propeller/geometry.hpp"
 #include "propwave/propeller/quasi_steady.hpp"
 #include "propwave/propeller/vlm_solver.hpp"
 
 namespace propwave {
+
+PropellerModel blade_model(std::shared_ptr<const PropellerGeometry> geometry) {
+  if (!geometry) throw NumericalError("blade_model: no geometry");
+  PropellerModel m;
+  m.name = geometry->name();
+  m.diameter_m = geometry->diameter();
+  m.blades = geometry->blades();
+  m.pitch_ratio = geometry->pitch_ratio_07();
+  m.sense = geometry->sense();
+  m.geometry = std::move(geometry);
+  return m;
+}
 
 std::size_t TimeGrid::steps() const {
   if (!(dt_s > 0.0) || !(t_end_s > 0.0)) return 0;

@@ -34,6 +34,10 @@ struct PropellerModel {
   std::shared_ptr<const PropellerGeometry> geometry;  // blade geometry, for blade solvers
 };
 
+// A model for the blade solvers from a blade geometry alone (name, D, Z, P/D at 0.7 R and
+// rotation from the geometry; no open-water curve).
+PropellerModel blade_model(std::shared_ptr<const PropellerGeometry> geometry);
+
 struct TimeGrid {
   double t_end_s = 0;
   double dt_s = 0;
