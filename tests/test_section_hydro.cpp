@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <complex>
 
 #include "propwave/core/constants.hpp"
 #include "propwave/seakeeping/section_hydro.hpp"
@@ -101,4 +102,32 @@ TEST(SectionHydro, DampingIsPositiveAndVanishesAtHighFrequency) {
   EXPECT_LT(lewis_heave(lewis_form(1.0, 1.0, 0.5 * pi), std::sqrt(6.0 * g), g, rho, 14).damping /
                 lewis_heave(lewis_form(1.0, 1.0, 0.5 * pi), std::sqrt(0.5 * g), g, rho, 14).damping,
             0.05);
+}
+
+// The radiation potential that strip theory's diffraction force uses (psi_3 at the panels)
+// against the Haskind-Newman relation: a beam-sea wave's heave exciting force on a symmetric
+// section, iwrho int (phi_0 n_z - psi_3 dphi_0/dn), must satisfy |X_3| = zeta_a g sqrt(rho b_33 / w)
+// (Newman 1962; two dimensions, deep water: b_33 = (|X+|^2 + |X-|^2) / (4 rho g c_g), c_g = g/(2w)).
+// A potential of the wrong size or shape over the contour breaks it; its phase (outgoing, not
+// incoming waves) the relation cannot see (time reversal keeps |X_3|): positive damping,
+// b_33 = rho w Im int psi_3 n_z for e^{i w t}, pins that (DampingIsPositive... below).
+TEST(SectionHydro, RadiationPotentialSatisfiesTheHaskindRelation) {
+  using cd = std::complex<double>;
+  const cd I{0.0, 1.0};
+  const double R = 1.0;
+  for (double KR : {0.3, 0.8, 1.5}) {
+    const double w = std::sqrt(KR * g / R), k = KR / R;
+    const HeaveRadiation h = frank_heave(semicircle(R), w, g, rho, 48);
+    cd X = 0.0;
+    for (std::size_t p = 0; p < h.midpoints.size(); ++p) {
+      for (double side : {1.0, -1.0}) {  // the right half and its mirror image
+        const double y = side * h.midpoints[p].x(), z = h.midpoints[p].y();
+        const double ny = side * h.normals[p].x(), nz = h.normals[p].y();
+        const cd phi0 = I * g / w * std::exp(k * z) * std::exp(-I * k * y);  // unit wave along +y
+        const cd dphi0 = phi0 * k * (nz - I * ny);
+        X += I * w * rho * (phi0 * nz - h.potential[p] * dphi0) * h.lengths[p];
+      }
+    }
+    EXPECT_NEAR(std::abs(X) / (g * std::sqrt(rho * h.damping / w)), 1.0, 0.03) << "KR " << KR;
+  }
 }
