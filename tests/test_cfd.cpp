@@ -188,8 +188,13 @@ TEST(CfdPost, PostProcessingRoundTripsAShaftFrameHistory) {
   }
   write_file(d / "postProcessing/forces/0/force.dat", ftext);
   write_file(d / "postProcessing/forces/0/moment.dat", mtext);
+  // Two runs (a restart) as 'cfd run' logs them: the summary's wall_s is their sum.
+  std::filesystem::create_directories(d / "propwave");
+  write_file(d / "propwave/runs.json",
+             R"([{"mesh_wall_s": 10.5, "solve_wall_s": 100.0}, {"mesh_wall_s": 0.0, "solve_wall_s": 50.25}])");
   const cfd::PostResult r = cfd::post_process(d.path());
   ASSERT_EQ(r.samples, static_cast<std::size_t>(c.steps));
+  EXPECT_NEAR(r.result.summary.wall_s, 160.75, 1e-9);
   for (std::size_t i = 0; i < r.samples; ++i) {
     const double t = r.result.history.t[i];
     EXPECT_NEAR(r.result.history.force[i].x(), 120 + 5 * std::sin(3 * t), 1e-6);

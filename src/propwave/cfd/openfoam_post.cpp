@@ -136,6 +136,17 @@ PostResult post_process(const fs::path& case_dir) {
   pr.result = summarize_case(ctx.cfg, ctx.c.wave, ctx.c.spec, std::move(sr), solver, pr.window);
   pr.samples = pr.result.history.t.size();
   const fs::path out = case_dir / "propwave";
+  // wall_s: the meshing and solver runs' wall time, as 'cfd run' logged it (propwave/runs.json).
+  if (fs::exists(out / "runs.json")) {
+    try {
+      double wall = 0;
+      for (const auto& run : nlohmann::json::parse(io::read_text_file(out / "runs.json")))
+        wall += run.value("mesh_wall_s", 0.0) + run.value("solve_wall_s", 0.0);
+      pr.result.summary.wall_s = wall;
+    } catch (const nlohmann::json::exception& e) {
+      pr.result.summary.warnings.push_back(fmt::format("{}: unreadable ({}); wall_s left at 0", (out / "runs.json").string(), e.what()));
+    }
+  }
   fs::create_directories(out);
   io::write_file_atomic(out / "timeseries.csv", io::timeseries_csv(pr.result, ctx.cfg));
   const io::ResultTable table = io::summary_table({pr.result.summary});
