@@ -36,7 +36,7 @@ print(f'{0.3*va:.9g} {-va:.9g} {-0.3*va:.9g}')") )
     one xf_axial_coarse $base ;;
   motion)
     # start-up of 5 revolutions (the open-water runs settle in one), then 2 encounter periods
-    # analysed: 43.6 revolutions in all (issue 5 asks for two periods); fields written every 250 steps so that an interrupted
+    # analysed: 43.6 revolutions in all; fields written every 250 steps so that an interrupted
     # run restarts from the latest write (rerun the same command)
     m="--lambda 1.15 --steepness 1/60 --mesh coarse --set time.encounter_periods=2 --startup-revolutions 5 --write-every 250"
     one lam1.15_H1-60_none_coarse $m --motion none &
