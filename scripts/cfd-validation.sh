@@ -41,7 +41,10 @@ print(f'{0.3*va:.9g} {-va:.9g} {-0.3*va:.9g}')") )
     m="--lambda 1.15 --steepness 1/60 --mesh coarse --set time.encounter_periods=2 --startup-revolutions 5 --write-every 250"
     one lam1.15_H1-60_none_coarse $m --motion none &
     one lam1.15_H1-60_heave_pitch_coarse $m --motion heave+pitch &
-    wait ;;
+    wait
+    # the table of docs/cfd.md: both summary rows under one header
+    { cat "$OUT/lam1.15_H1-60_none_coarse.summary.csv"
+      tail -n +2 "$OUT/lam1.15_H1-60_heave_pitch_coarse.summary.csv"; } > docs/results/cfd_motion_coarse.csv ;;
   *) echo "usage: $0 openwater|crossflow|motion" >&2; exit 2 ;;
 esac
 echo "results in $OUT"
