@@ -120,15 +120,17 @@ Action add_cfd(CLI::App& app) {
 
   // post
   struct PostOpts {
-    std::string dir, format = "table";
+    std::string dir, format = "table", into;
   };
   auto po = std::make_shared<PostOpts>();
   auto* post = cmd->add_subcommand(
       "post",
       "Read postProcessing/forces, project force and moment onto the instantaneous shaft axis\n"
       "about the moving hub centre and write DIR/propwave/timeseries.csv, summary.csv and\n"
-      "summary.json (the columns of 'propwave run').");
+      "summary.json (the columns of 'propwave run'). --into STUDY adds the row to a study's\n"
+      "summary.csv, summary.json and report.md beside the study's own solver.");
   post->add_option("--case,-C", po->dir, "OpenFOAM case folder")->required();
+  post->add_option("--into", po->into, "Study output folder of 'propwave run' to add the row to");
   add_format_option(*post, po->format);
 
   // check-motion
@@ -190,9 +192,16 @@ Action add_cfd(CLI::App& app) {
       return 0;
     }
     if (post->parsed()) {
+      if (!po->into.empty() && !std::filesystem::exists(std::filesystem::path(po->into) / "summary.json"))
+        throw InputError(po->into, "--into", "no summary.json", "a study folder written by 'propwave run'");
       const cfd::PostResult r = cfd::post_process(po->dir);
       print_summary(r.result, po->format);
       std::cerr << "propwave: " << r.samples << " force samples; results in " << (std::filesystem::path(po->dir) / "propwave").string() << "\n";
+      if (!po->into.empty()) {
+        for (const auto& note : io::merge_other_solver_row(po->into, r.result, cfd::load_cfd_case(po->dir).cfg))
+          std::cerr << "propwave: " << note << "\n";
+        std::cerr << "propwave: row " << r.result.summary.id << " (" << r.result.summary.solver << ") added to " << po->into << "\n";
+      }
       return 0;
     }
     const cfd::MotionCheck mc = cfd::check_mesh_motion(co->dir);

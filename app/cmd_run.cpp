@@ -53,6 +53,9 @@ Action add_run(CLI::App& app) {
     const StudyResult res = run_study(cfg, ro, store, progress);
     progress.finish();
     io::write_study_tables(dir, cfg, res, inputs);
+    const std::vector<CaseSummary> others = io::other_solver_rows(dir);  // kept in DIR by 'cfd post --into'
+    std::vector<CaseSummary> rows = res.cases;
+    rows.insert(rows.end(), others.begin(), others.end());
     // The transfer functions over a range of wave lengths, for the report's figure: the
     // table's own rows for a table, a fine grid for a computed source.
     std::vector<double> grid;
@@ -70,9 +73,10 @@ Action add_run(CLI::App& app) {
     FigureOutcome figs;
     if (o->no_figures) figs.note = "Figures were not drawn (--no-figures).";
     else figs = make_figures(dir);
-    io::write_file_atomic(dir / "report.md", io::report_markdown(cfg, res, figs.files, figs.note));
+    io::write_file_atomic(dir / "report.md", io::report_markdown(cfg, res, figs.files, figs.note) +
+                                                 io::other_solvers_markdown(res.cases, others));
     if (!o->quiet && !figs.note.empty()) std::cerr << "propwave: " << figs.note << "\n";
-    const io::ResultTable summary = io::summary_table(res.cases);
+    const io::ResultTable summary = io::summary_table(rows);
     if (format == io::OutputFormat::table)  // people get the columns that matter; files have all
       std::cout << io::render(io::select(summary, {"case", "solver", "J", "n", "KT_mean", "KQ_mean",
                                                    "eta_mean", "KT_change_pct", "KT_amp_enc",

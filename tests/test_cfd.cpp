@@ -2,8 +2,10 @@
 // file boundary, and (where OpenFOAM is installed, as in CI) a smoke run of a tiny case.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <sstream>
 #include <unistd.h>
 
 #include <fmt/format.h>
@@ -33,6 +35,27 @@ cfd::OpenFoamCase write_case(const std::filesystem::path& dir, MotionConfig m, c
   const cfd::CfdCase c = cfd::make_cfd_case(cfg, 1.15, 1.0 / 60.0, m, std::nullopt);
   s.provenance = {{"case_file", vlm_case().string()}, {"overrides", overrides}};
   return cfd::write_openfoam_case(dir, cfg, c.wave, c.spec, s);
+}
+
+// Forces written the way OpenFOAM writes them (global frame, moments about the fixed origin)
+// for the shaft-frame history F = (120 + 5 sin 3t, 1, -2) N, M = (-8, 0.5, 0.25) N m about the hub.
+void write_synthetic_forces(const std::filesystem::path& dir, const cfd::OpenFoamCase& c, MotionConfig m) {
+  const cfd::CfdCaseContext ctx = cfd::load_cfd_case(dir);
+  const PropellerKinematics kin(motion_spec(ctx.cfg, ctx.c.wave, m));
+  const Eigen::Vector3d hub0 = kin.spec().hub_position;
+  std::filesystem::create_directories(dir / "postProcessing/forces/0");
+  std::string ftext = "# Time (total_x total_y total_z) (pressure) (viscous)\n", mtext = ftext;
+  for (int i = 1; i <= c.steps; ++i) {
+    const double t = i * c.delta_t;
+    const PropellerState st = kin.at(t);
+    const Eigen::Vector3d Fs(120 + 5 * std::sin(3 * t), 1, -2), Ms(-8, 0.5, 0.25);
+    const Eigen::Vector3d F = st.shaft_to_ship * Fs;
+    const Eigen::Vector3d M0 = st.shaft_to_ship * Ms + (st.hub - hub0).cross(F);
+    ftext += fmt::format("{:.12g}\t({:.12g} {:.12g} {:.12g})\t(0 0 0)\t(0 0 0)\n", t, F.x(), F.y(), F.z());
+    mtext += fmt::format("{:.12g}\t({:.12g} {:.12g} {:.12g})\t(0 0 0)\t(0 0 0)\n", t, M0.x(), M0.y(), M0.z());
+  }
+  write_file(dir / "postProcessing/forces/0/force.dat", ftext);
+  write_file(dir / "postProcessing/forces/0/moment.dat", mtext);
 }
 
 bool have_openfoam() { return std::system("command -v blockMesh > /dev/null 2>&1 && command -v pimpleFoam > /dev/null 2>&1") == 0; }
@@ -172,22 +195,7 @@ TEST(CfdPost, PostProcessingRoundTripsAShaftFrameHistory) {
   s.end_time_s = 0.5;
   s.degrees_per_step = 10;
   const cfd::OpenFoamCase c = write_case(d.path(), MotionConfig::heave_pitch, s);
-  const cfd::CfdCaseContext ctx = cfd::load_cfd_case(d.path());
-  const PropellerKinematics kin(motion_spec(ctx.cfg, ctx.c.wave, MotionConfig::heave_pitch));
-  const Eigen::Vector3d hub0 = kin.spec().hub_position;
-  std::filesystem::create_directories(d / "postProcessing/forces/0");
-  std::string ftext = "# Time (total_x total_y total_z) (pressure) (viscous)\n", mtext = ftext;
-  for (int i = 1; i <= c.steps; ++i) {
-    const double t = i * c.delta_t;
-    const PropellerState st = kin.at(t);
-    const Eigen::Vector3d Fs(120 + 5 * std::sin(3 * t), 1, -2), Ms(-8, 0.5, 0.25);  // shaft frame, about the hub
-    const Eigen::Vector3d F = st.shaft_to_ship * Fs;
-    const Eigen::Vector3d M0 = st.shaft_to_ship * Ms + (st.hub - hub0).cross(F);
-    ftext += fmt::format("{:.12g}\t({:.12g} {:.12g} {:.12g})\t(0 0 0)\t(0 0 0)\n", t, F.x(), F.y(), F.z());
-    mtext += fmt::format("{:.12g}\t({:.12g} {:.12g} {:.12g})\t(0 0 0)\t(0 0 0)\n", t, M0.x(), M0.y(), M0.z());
-  }
-  write_file(d / "postProcessing/forces/0/force.dat", ftext);
-  write_file(d / "postProcessing/forces/0/moment.dat", mtext);
+  write_synthetic_forces(d.path(), c, MotionConfig::heave_pitch);
   // Two runs (a restart) as 'cfd run' logs them: the summary's wall_s is their sum.
   std::filesystem::create_directories(d / "propwave");
   write_file(d / "propwave/runs.json",
@@ -208,6 +216,71 @@ TEST(CfdPost, PostProcessingRoundTripsAShaftFrameHistory) {
   const auto csv = io::read_csv(d / "propwave/timeseries.csv");
   EXPECT_EQ(csv.rows.size(), r.samples);
   EXPECT_TRUE(std::filesystem::exists(d / "propwave/summary.csv"));
+}
+
+// 'cfd post --into STUDY' puts the RANS row beside the study's own: summary.csv (its change
+// against its own no-motion row), summary.json, timeseries/, a report section; merging again
+// replaces the row, a later 'run --resume' keeps it, a folder without a study is refused.
+TEST(CfdPost, IntoAStudyKeepsTheRowBesideTheStudysOwn) {
+  TempDir d;
+  cfd::OpenFoamSettings s;
+  s.end_time_s = 0.5;
+  s.degrees_per_step = 10;
+  for (MotionConfig m : {MotionConfig::none, MotionConfig::heave_pitch}) {
+    const auto dir = d / ("c_" + to_string(m));
+    write_synthetic_forces(dir, write_case(dir, m, s), m);
+  }
+  const auto study = d / "study";
+  auto r = run_cli("run " + quoted(paper_case()) + " --out " + quoted(study) + " --no-figures -q --format csv", d);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  for (int pass = 0; pass < 2; ++pass)
+    for (const std::string m : {"none", "heave+pitch"}) {
+      r = run_cli("cfd post --case " + quoted(d / ("c_" + m)) + " --into " + quoted(study) + " --format csv", d);
+      ASSERT_EQ(r.rc, 0) << r.err;
+    }
+  // summary.csv has text columns (case, motion, solver) and no quoted fields: split on commas.
+  auto split = [](const std::string& line) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    return f;
+  };
+  auto table = [&] {
+    std::vector<std::vector<std::string>> t;
+    std::stringstream ss(read_file(study / "summary.csv"));
+    for (std::string line; std::getline(ss, line);) t.push_back(split(line));
+    return t;
+  };
+  auto rows_of = [&](const std::vector<std::vector<std::string>>& t, const std::string& solver) {
+    std::vector<std::vector<std::string>> out;
+    for (const auto& row : t)
+      if (row.size() > 4 && row[4] == solver) out.push_back(row);
+    return out;
+  };
+  const auto t = table();
+  const auto& head = t.at(0);
+  auto col = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(head.begin(), head.end(), name) - head.begin());
+  };
+  const auto rans = rows_of(t, "openfoam-coarse");
+  ASSERT_EQ(rans.size(), 2u);  // replaced, not duplicated, on the second pass
+  EXPECT_EQ(t.size(), 1u + 36u + 2u);
+  for (const auto& row : rans) {
+    EXPECT_NEAR(std::stod(row.at(col("T_mean_N"))), 120.0, 5.0);  // the synthetic thrust, 120 + 5 sin 3t
+    EXPECT_NEAR(std::stod(row.at(col("KT_change_pct"))), 0.0, 1e-9);  // same forces with and without motion
+  }
+  EXPECT_TRUE(std::filesystem::exists(study / "timeseries/lam1.150_H1-60_heave_pitch.openfoam-coarse.csv"));
+  EXPECT_EQ(nlohmann::json::parse(read_file(study / "summary.json")).at("other_solvers").size(), 2u);
+  std::string report = read_file(study / "report.md");
+  EXPECT_EQ(report.find("Other solvers"), report.rfind("Other solvers"));
+  EXPECT_NE(report.find("| lam1.150_H1-60_heave_pitch | openfoam-coarse |"), std::string::npos) << report;
+  r = run_cli("run " + quoted(paper_case()) + " --out " + quoted(study) + " --no-figures -q --resume --format csv", d);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_EQ(rows_of(table(), "openfoam-coarse").size(), 2u);
+  EXPECT_NE(read_file(study / "report.md").find("Other solvers"), std::string::npos);
+  r = run_cli("cfd post --case " + quoted(d / "c_none") + " --into " + quoted(d / "c_heave+pitch"), d);
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.err.find("--into"), std::string::npos) << r.err;
 }
 
 TEST(CfdPost, ReadsOpenFoamPointsAndLabelLists) {

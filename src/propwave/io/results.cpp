@@ -3,7 +3,9 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <fmt/format.h>
+#include <algorithm>
 #include <map>
+#include <tuple>
 #include <toml++/toml.h>
 
 #include "propwave/core/constants.hpp"
@@ -34,13 +36,14 @@ ResultTable summary_table(const std::vector<CaseSummary>& cases) {
                "KT_amp_enc", "KQ_amp_enc", "KT_phase_enc", "KQ_phase_enc", "KT_amp_2enc",
                "KQ_amp_2enc", "KT_amp_blade", "KQ_amp_blade", "Fy_mean_N", "Fz_mean_N",
                "Fz_amp_enc_N", "KT_change_pct", "KQ_change_pct", "eta_change_pct", "wall_s"};
-  std::map<std::pair<double, double>, const CaseSummary*> none;
+  // The baseline of a change is the 'none' row of the same wave and the same solver.
+  std::map<std::tuple<double, double, std::string>, const CaseSummary*> none;
   for (const auto& c : cases)
-    if (c.motion == MotionConfig::none) none[{c.lambda_over_L, c.H_over_lambda}] = &c;
+    if (c.motion == MotionConfig::none) none[{c.lambda_over_L, c.H_over_lambda, c.solver}] = &c;
   for (const auto& c : cases) {
     double dkt = 0, dkq = 0, deta = 0;
     std::vector<Cell> change;
-    auto it = none.find({c.lambda_over_L, c.H_over_lambda});
+    auto it = none.find({c.lambda_over_L, c.H_over_lambda, c.solver});
     if (it != none.end()) {
       const CaseSummary& b = *it->second;
       dkt = 100.0 * (c.KT_mean / b.KT_mean - 1.0);
@@ -167,16 +170,81 @@ nlohmann::json versions_json() {
           {"fmt", FMT_VERSION}};
 }
 
+namespace {
+std::vector<CaseSummary> concat(std::vector<CaseSummary> a, const std::vector<CaseSummary>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+nlohmann::json cases_json(const std::vector<CaseSummary>& cases) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& c : cases) out.push_back(case_to_json(c));
+  return out;
+}
+std::string other_file_stem(const CaseSummary& s) { return s.id + "." + s.solver; }
+}  // namespace
+
+std::vector<CaseSummary> other_solver_rows(const std::filesystem::path& dir) {
+  std::vector<CaseSummary> out;
+  const auto folder = dir / "other_solvers";
+  if (!std::filesystem::is_directory(folder)) return out;
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator(folder))
+    if (e.path().extension() == ".json") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  for (const auto& f : files) {
+    try {
+      out.push_back(case_from_json(nlohmann::json::parse(read_text_file(f))));
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(f.string(), "case record", e.what(), "a record written by 'propwave cfd post --into'");
+    }
+  }
+  return out;
+}
+
+std::string other_solvers_markdown(const std::vector<CaseSummary>& own,
+                                   const std::vector<CaseSummary>& others) {
+  if (others.empty()) return "";
+  std::map<std::string, const CaseSummary*> by_id;
+  for (const auto& c : own) by_id[c.id] = &c;
+  const std::vector<CaseSummary> all = concat(own, others);
+  auto change = [&](const CaseSummary& c) -> std::string {  // K_T change against the same solver's 'none'
+    for (const auto& b : all)
+      if (b.motion == MotionConfig::none && b.solver == c.solver && b.lambda_over_L == c.lambda_over_L &&
+          b.H_over_lambda == c.H_over_lambda)
+        return fmt::format("{:+.3f} %", 100.0 * (c.KT_mean / b.KT_mean - 1.0));
+    return "-";
+  };
+  std::string md = std::string(other_solvers_marker) + "\n## Other solvers on the study's cases\n\n"
+                   "Rows merged by `propwave cfd post --into` (files: `other_solvers/<case>.<solver>.json`, "
+                   "`timeseries/<case>.<solver>.csv`; also in `summary.csv`). Changes are against the "
+                   "same solver's case without motion, where that solver has one.\n\n"
+                   "| case | solver | J | K_T | 10K_Q | eta | K_T change | F_z amplitude [N] | study's solver | K_T | 10K_Q | eta | K_T change |\n"
+                   "|---|---|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|\n";
+  for (const auto& c : others) {
+    md += fmt::format("| {} | {} | {:.4f} | {:.4f} | {:.4f} | {:.4f} | {} | {:.3g} |", c.id, c.solver, c.J,
+                      c.KT_mean, 10 * c.KQ_mean, c.eta_mean, change(c), c.Fz_amp_enc_N);
+    auto it = by_id.find(c.id);
+    if (it == by_id.end()) {
+      md += " (no such case) | | | | |\n";
+    } else {
+      const CaseSummary& b = *it->second;
+      md += fmt::format(" {} | {:.4f} | {:.4f} | {:.4f} | {} |\n", b.solver, b.KT_mean, 10 * b.KQ_mean,
+                        b.eta_mean, change(b));
+    }
+  }
+  return md + "\n";
+}
+
 void write_study_tables(const std::filesystem::path& dir, const StudyConfig& cfg,
                         const StudyResult& res, const nlohmann::json& inputs) {
-  const ResultTable summary = summary_table(res.cases);
+  const std::vector<CaseSummary> others = other_solver_rows(dir);
+  const ResultTable summary = summary_table(concat(res.cases, others));
   write_file_atomic(dir / "summary.csv", render(summary, OutputFormat::csv));
   write_file_atomic(dir / "selfprop.csv", render(selfprop_table(res.waves), OutputFormat::csv));
   write_file_atomic(dir / "openwater.csv", render(open_water_table(cfg.propeller.open_water), OutputFormat::csv));
-  nlohmann::json cases = nlohmann::json::array();
-  for (const auto& c : res.cases) cases.push_back(case_to_json(c));
   const nlohmann::json j{{"summary", summary.to_json()},
-                         {"cases", cases},
+                         {"cases", cases_json(res.cases)},
+                         {"other_solvers", cases_json(others)},
                          {"selfprop", selfprop_table(res.waves).to_json()},
                          {"inputs", inputs},
                          {"versions", versions_json()},
@@ -186,6 +254,47 @@ void write_study_tables(const std::filesystem::path& dir, const StudyConfig& cfg
                            {"motions", "x(t) = x_a sin(omega_e t - phase); heave up, pitch bow down"},
                            {"coefficients", "KT = T/(rho n^2 D^4), KQ = Q/(rho n^2 D^5), eta = J KT/(2 pi KQ) with the nominal J"}}}};
   write_file_atomic(dir / "summary.json", j.dump(2) + "\n");
+}
+
+std::vector<std::string> merge_other_solver_row(const std::filesystem::path& dir, const CaseResult& r,
+                                                const StudyConfig& cfg) {
+  const auto json_path = dir / "summary.json";
+  if (!std::filesystem::exists(json_path))
+    throw InputError(dir.string(), "summary.json", "missing", "a study folder written by 'propwave run'");
+  nlohmann::json j;
+  std::vector<CaseSummary> own;
+  try {
+    j = nlohmann::json::parse(read_text_file(json_path));
+    for (const auto& c : j.at("cases")) own.push_back(case_from_json(c));
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(json_path.string(), "cases", e.what(), "a summary.json written by 'propwave run'");
+  }
+  std::vector<std::string> notes;
+  const auto same = std::find_if(own.begin(), own.end(), [&](const CaseSummary& c) { return c.id == r.summary.id; });
+  if (same == own.end())
+    notes.push_back(fmt::format("the study in {} has no case {}: the row is kept without a comparison", dir.string(), r.summary.id));
+  else if (std::abs(same->J - r.summary.J) > 1e-6 * std::max(1.0, same->J) ||
+           std::abs(same->n_rps - r.summary.n_rps) > 1e-6 * std::max(1.0, same->n_rps))
+    notes.push_back(fmt::format("case {}: J {:.5f}, n {:.5f} rev/s here against J {:.5f}, n {:.5f} rev/s in the study "
+                                "(different inputs): compare with care", r.summary.id, r.summary.J, r.summary.n_rps, same->J, same->n_rps));
+  // Time series first, then the record (as DirectoryCaseStore::save), then the tables.
+  write_file_atomic(dir / "timeseries" / (other_file_stem(r.summary) + ".csv"), timeseries_csv(r, cfg));
+  write_file_atomic(dir / "other_solvers" / (other_file_stem(r.summary) + ".json"),
+                    case_to_json(r.summary).dump(2) + "\n");
+  const std::vector<CaseSummary> others = other_solver_rows(dir);
+  const ResultTable summary = summary_table(concat(own, others));
+  write_file_atomic(dir / "summary.csv", render(summary, OutputFormat::csv));
+  j["summary"] = summary.to_json();
+  j["other_solvers"] = cases_json(others);
+  write_file_atomic(json_path, j.dump(2) + "\n");
+  const auto report = dir / "report.md";
+  if (std::filesystem::exists(report)) {
+    std::string md = read_text_file(report);
+    const auto at = md.find(other_solvers_marker);
+    if (at != std::string::npos) md.erase(at);
+    write_file_atomic(report, md + other_solvers_markdown(own, others));
+  }
+  return notes;
 }
 
 }  // namespace propwave::io

@@ -38,7 +38,21 @@ class DirectoryCaseStore final : public CaseStore {
 
 nlohmann::json versions_json();
 
-// summary.csv, summary.json (rows + resolved inputs + versions), selfprop.csv, openwater.csv.
+// Rows of other solvers on a study's cases (a RANS run, 'propwave cfd post --into DIR'):
+// DIR/other_solvers/<case>.<solver>.json and DIR/timeseries/<case>.<solver>.csv. They are kept
+// beside the study's own rows in summary.csv and summary.json ("other_solvers"), by this and by
+// every later 'propwave run' into DIR, and listed in a section at the end of report.md.
+inline constexpr const char* other_solvers_marker = "<!-- propwave: other solvers -->";
+std::vector<CaseSummary> other_solver_rows(const std::filesystem::path& dir);
+std::string other_solvers_markdown(const std::vector<CaseSummary>& own,
+                                   const std::vector<CaseSummary>& others);
+// Adds (or replaces) one row: InputError when DIR is not a study folder. Returns notes for the
+// user (the study has no such case, or ran it at another J or n).
+std::vector<std::string> merge_other_solver_row(const std::filesystem::path& dir, const CaseResult& r,
+                                                const StudyConfig& cfg);
+
+// summary.csv, summary.json (rows + resolved inputs + versions), selfprop.csv, openwater.csv;
+// the rows include DIR's other_solvers records.
 void write_study_tables(const std::filesystem::path& dir, const StudyConfig& cfg,
                         const StudyResult& res, const nlohmann::json& inputs);
 
