@@ -44,7 +44,14 @@ print(f'{0.3*va:.9g} {-va:.9g} {-0.3*va:.9g}')") )
     wait
     # the table of docs/cfd.md: both summary rows under one header
     { cat "$OUT/lam1.15_H1-60_none_coarse.summary.csv"
-      tail -n +2 "$OUT/lam1.15_H1-60_heave_pitch_coarse.summary.csv"; } > docs/results/cfd_motion_coarse.csv ;;
+      tail -n +2 "$OUT/lam1.15_H1-60_heave_pitch_coarse.summary.csv"; } > docs/results/cfd_motion_coarse.csv
+    # the figure, against the lattice and quasi-steady studies of scripts/reproduce-docs.sh
+    win=$(python3 -c "import json; print(*json.load(open('$OUT/lam1.15_H1-60_heave_pitch_coarse/propwave/summary.json'))['window'])")
+    if [ -f out/docs/vlm/timeseries/lam1.150_H1-60_heave_pitch.csv ]; then
+      ${PROPWAVE_PYTHON:-python3} tools/plot_cfd_motion.py "$OUT/lam1.15_H1-60_heave_pitch_coarse/propwave/timeseries.csv" \
+        out/docs/vlm/timeseries/lam1.150_H1-60_heave_pitch.csv \
+        out/docs/quasi_steady/timeseries/lam1.150_H1-60_heave_pitch.csv $win docs/figures/cfd_motion_1.15_1-60.png
+    fi ;;
   *) echo "usage: $0 openwater|crossflow|motion" >&2; exit 2 ;;
 esac
 echo "results in $OUT"
