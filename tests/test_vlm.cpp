@@ -1,9 +1,11 @@
 // Blade geometry, surfaces and the vortex-lattice solver (validation against measured data).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <fstream>
+#include <numeric>
 #include <sstream>
 
 #include "propwave/core/constants.hpp"
@@ -237,4 +239,34 @@ TEST(VlmSurrogate, ReproducesItsTableNodes) {
   EXPECT_NEAR(r.history.thrust().back() * kt, node.KF.x(), 1e-9);
   const ObliqueLoads mid = sur.lookup(0.5, 0.1);
   EXPECT_NEAR(mid.KF.x(), 0.5 * (sur.table()[0].KF.x() + sur.table()[1].KF.x()), 1e-12);
+}
+
+// The far wake's held velocity must not make a step-rate sawtooth (it did, +-6 %, while the
+// near/far boundary moved with the rows' merge level): without motion, in a uniform stream, the
+// total thrust of the 5-bladed propeller is nearly steady from step to step, and its mean with
+// the far wake refreshed every 4 steps is the mean with it refreshed at every step.
+TEST(Vlm, FarWakeRefreshLeavesTheThrustSmooth) {
+  const PropellerModel m = model_of(propellers() / "kp505_equivalent.toml");
+  const double n = 13.38, J = 0.52, D = m.diameter_m;
+  const Water water = fresh_water(15);
+  PropellerMotionSpec spec;
+  spec.n_rps = n;
+  const PropellerKinematics kin(spec);
+  const StreamWithWaves inflow(J * n * D, std::nullopt);
+  const TimeGrid grid{4.0 / n, 6.0 / (360.0 * n)};
+  auto last_revolution = [&](long long every) {
+    Settings s("test");
+    s.set("far_update_every", every);
+    const VlmSolver solver(s, m);
+    const SolverResult r = solver.run(SolverRequest{m, kin, inflow, water, n, J * n * D, grid});
+    std::vector<double> T;
+    for (std::size_t i = 0; i < r.history.t.size(); ++i)
+      if (r.history.t[i] >= 3.0 / n) T.push_back(r.history.force[i].x());
+    return T;
+  };
+  const auto held = last_revolution(4), every_step = last_revolution(1);
+  auto mean = [](const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size()); };
+  const auto [lo, hi] = std::minmax_element(held.begin(), held.end());
+  EXPECT_LT((*hi - *lo) / mean(held), 0.03);
+  EXPECT_NEAR(mean(held) / mean(every_step), 1.0, 1e-3);
 }

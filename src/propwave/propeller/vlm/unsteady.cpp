@@ -129,10 +129,14 @@ UnsteadyOutput run_unsteady(const Lattice& L, const VlmSettings& s, const Solver
   std::vector<Eigen::Vector3d> v_far(static_cast<std::size_t>(NR), Eigen::Vector3d::Zero());
   std::vector<Eigen::Vector3d> cp_ship(static_cast<std::size_t>(NR)), n_ship(static_cast<std::size_t>(NR)), vw(static_cast<std::size_t>(NR));
   const int max_level_rows = std::max(2, s.rows_per_level);
+  // Start of the far wake, in steps of age: inside the single-step rows (near_rows of them).
+  const std::size_t far_age = static_cast<std::size_t>(std::max(1, std::min(16, std::max(2, s.near_rows))));
   const double max_age = s.wake_revolutions / (n * dt);  // steps
 
   for (std::size_t step = 0; step <= steps; ++step) {
-    const double t = std::min(static_cast<double>(step) * dt, rq.time.t_end_s);
+    // Uniform steps, the last one at or just after t_end (a shorter last step sheds a short
+    // wake ring and spikes the unsteady term; the analysis window cuts at t_end).
+    const double t = static_cast<double>(step) * dt;
     const PropellerState st = rq.kinematics.at(t);
     const Eigen::Matrix3d& Rb = st.blade_to_ship;
     // 1. Convect the wake by one step and shed a new row at the trailing edges.
@@ -151,17 +155,25 @@ UnsteadyOutput run_unsteady(const Lattice& L, const VlmSettings& s, const Solver
       }
     }
     // 2. Wake-induced velocities at the control points (rings k >= 1; ring 0 is in A). The far
-    //    wake (intervals of 4 or more steps) is re-evaluated every far_update_every steps: it
-    //    is nearly axisymmetric, so its velocity at the turning blades changes slowly.
+    //    wake, intervals that start far_age steps or more behind the trailing edge, is
+    //    re-evaluated every far_update_every steps and held in the blade frame in between: it
+    //    turns with the blades (in open water it is steady in the blade frame), so the held
+    //    velocity stands for the far wake of now, and the live sum takes exactly the wake
+    //    younger than far_age. far_age lies among the single-step rows, so no interval
+    //    straddles the boundary. (A boundary set by the rows' merge level moved by up to 4
+    //    steps between refreshes and made a +-6 % sawtooth in the thrust.)
     const bool far_now = step % static_cast<std::size_t>(std::max(1, s.far_update_every)) == 0;
     ws.clear();
     wf.clear();
     for (int b = 0; b < L.Z; ++b) {
       const auto& w = wake[static_cast<std::size_t>(b)];
       const std::size_t K = w.gamma.size();  // intervals
+      std::vector<char> far(K, 0);
+      for (std::size_t k = 0, age = 0; k < K; age += static_cast<std::size_t>(w.span[k]), ++k)
+        far[k] = age >= far_age ? 1 : 0;
       for (std::size_t k = 1; k <= K; ++k) {
         const auto& row = w.rows[k];
-        SegmentSet& set = w.span[k - 1] >= 4 ? wf : ws;  // the row's age decides near or far
+        SegmentSet& set = far[k - 1] ? wf : ws;  // the younger interval's age decides near or far
         if (&set == &wf && !far_now) continue;
         for (int j = 0; j < L.N; ++j) {
           const double g = (k < K ? w.gamma[k][static_cast<std::size_t>(j)] : 0.0) - (k >= 2 ? w.gamma[k - 1][static_cast<std::size_t>(j)] : 0.0);
@@ -169,7 +181,7 @@ UnsteadyOutput run_unsteady(const Lattice& L, const VlmSettings& s, const Solver
         }
         if (k < K) {
           const auto& next = w.rows[k + 1];
-          SegmentSet& tset = w.span[k] >= 4 ? wf : ws;
+          SegmentSet& tset = far[k] ? wf : ws;
           if (&tset == &wf && !far_now) continue;
           for (int j = 0; j <= L.N; ++j) {
             const double g = (j > 0 ? w.gamma[k][static_cast<std::size_t>(j) - 1] : 0.0) - (j < L.N ? w.gamma[k][static_cast<std::size_t>(j)] : 0.0);
@@ -182,8 +194,10 @@ UnsteadyOutput run_unsteady(const Lattice& L, const VlmSettings& s, const Solver
     for (int k = 0; k < NR; ++k) {
       cp_ship[static_cast<std::size_t>(k)] = st.position_of(L.cp[static_cast<std::size_t>(k)]);
       n_ship[static_cast<std::size_t>(k)] = Rb * L.normal[static_cast<std::size_t>(k)];
-      if (far_now) v_far[static_cast<std::size_t>(k)] = wf.size() ? induced_velocity(wf, cp_ship[static_cast<std::size_t>(k)], delta) : Eigen::Vector3d::Zero();
-      vw[static_cast<std::size_t>(k)] = induced_velocity(ws, cp_ship[static_cast<std::size_t>(k)], delta) + v_far[static_cast<std::size_t>(k)];
+      if (far_now)
+        v_far[static_cast<std::size_t>(k)] = wf.size() ? Eigen::Vector3d(Rb.transpose() * induced_velocity(wf, cp_ship[static_cast<std::size_t>(k)], delta))
+                                                       : Eigen::Vector3d::Zero();  // blade frame
+      vw[static_cast<std::size_t>(k)] = induced_velocity(ws, cp_ship[static_cast<std::size_t>(k)], delta) + Rb * v_far[static_cast<std::size_t>(k)];
       const Eigen::Vector3d v = rq.inflow.velocity(cp_ship[static_cast<std::size_t>(k)], t) - st.velocity_at(cp_ship[static_cast<std::size_t>(k)]) +
                                 vw[static_cast<std::size_t>(k)] + Rb * src_cp[static_cast<std::size_t>(k)];
       rhs(k) = -v.dot(n_ship[static_cast<std::size_t>(k)]);
