@@ -39,19 +39,20 @@ TEST(WindowMean, IsExactForWholePeriods) {
 
 // Hand-worked example: S1 = 0.2000, S2 = 0.2100, S3 = 0.2140 with r = 2, P_est = 2.
 //   eps21 = 0.0100, eps32 = 0.0040, R = 0.4 (monotonic), P = ln(2.5)/ln 2 = 1.321928,
-//   r^P = 2.5, C = 1.5 / 3 = 0.5, delta_RE = 0.004 / 1.5 = 0.0026667,
+//   r^P = 2.5, C = 1.5 / 3 = 0.5, delta_RE = -0.004 / 1.5 = -0.0026667 (S3 lies below the limit),
 //   |1 - C| = 0.5 >= 0.125  ->  U = (2 * 0.5 + 1) * 0.0026667 = 0.0053333,
-//   U_c = 0.5 * 0.0026667 = 0.0013333, S_c = 0.214 - 0.0026667 = 0.2113333.
+//   U_c = 0.5 * 0.0026667 = 0.0013333, S_c = 0.214 + 0.0026667 = 0.2166667: the limit of the
+//   geometric sequence 0.2 + 0.01 / (1 - 0.4), as it must be.
 TEST(SternVerification, HandWorkedMonotonicExample) {
   const VerificationResult v = stern_verification(0.2000, 0.2100, 0.2140, 2.0, 2.0);
   EXPECT_EQ(v.convergence, Convergence::monotonic);
   EXPECT_NEAR(v.R, 0.4, 1e-12);
   EXPECT_NEAR(v.P, std::log(2.5) / std::log(2.0), 1e-12);
   EXPECT_NEAR(v.C, 0.5, 1e-12);
-  EXPECT_NEAR(v.delta_RE, 0.004 / 1.5, 1e-12);
+  EXPECT_NEAR(v.delta_RE, -0.004 / 1.5, 1e-12);
   EXPECT_NEAR(v.uncertainty, 2.0 * 0.004 / 1.5, 1e-12);
   EXPECT_NEAR(v.uncertainty_corrected, 0.5 * 0.004 / 1.5, 1e-12);
-  EXPECT_NEAR(v.corrected_value, 0.214 - 0.004 / 1.5, 1e-12);
+  EXPECT_NEAR(v.corrected_value, 0.2 + 0.01 / (1.0 - 0.4), 1e-12);
 }
 
 TEST(SternVerification, NearTheoreticalOrderUsesTheQuadraticFactor) {

@@ -40,7 +40,9 @@ VerificationResult stern_verification(double S1, double S2, double S3, double r,
     v.P = std::log(v.eps21 / v.eps32) / std::log(r);
     const double rp = std::pow(r, v.P);
     v.C = (rp - 1.0) / (std::pow(r, P_est) - 1.0);
-    v.delta_RE = v.eps32 / (rp - 1.0);
+    // Richardson: S_exact ~ S3 + eps32 / (r^P - 1); the error of S3 is S3 - S_exact (Stern et
+    // al. 2001 eq. 10, delta*_RE = eps21 / (r^P - 1) with their 1 = fine, 2 = medium).
+    v.delta_RE = -v.eps32 / (rp - 1.0);
     const double d = std::abs(v.delta_RE), oneC = std::abs(1.0 - v.C);
     v.uncertainty = oneC < 0.125 ? (9.6 * (1 - v.C) * (1 - v.C) + 1.1) * d : (2.0 * oneC + 1.0) * d;
     v.uncertainty_corrected = oneC < 0.125 ? (2.4 * (1 - v.C) * (1 - v.C) + 0.1) * d : oneC * d;
