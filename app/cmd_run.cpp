@@ -52,8 +52,8 @@ Action add_run(CLI::App& app) {
     TerminalProgress progress(stderr, o->quiet);
     const StudyResult res = run_study(cfg, ro, store, progress);
     progress.finish();
-    io::write_study_tables(dir, cfg, res, inputs);
     const std::vector<CaseSummary> others = io::other_solver_rows(dir);  // kept in DIR by 'cfd post --into'
+    io::write_study_tables(dir, cfg, res, inputs, others);
     std::vector<CaseSummary> rows = res.cases;
     rows.insert(rows.end(), others.begin(), others.end());
     // The transfer functions over a range of wave lengths, for the report's figure: the

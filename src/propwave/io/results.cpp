@@ -236,8 +236,8 @@ std::string other_solvers_markdown(const std::vector<CaseSummary>& own,
 }
 
 void write_study_tables(const std::filesystem::path& dir, const StudyConfig& cfg,
-                        const StudyResult& res, const nlohmann::json& inputs) {
-  const std::vector<CaseSummary> others = other_solver_rows(dir);
+                        const StudyResult& res, const nlohmann::json& inputs,
+                        const std::vector<CaseSummary>& others) {
   const ResultTable summary = summary_table(concat(res.cases, others));
   write_file_atomic(dir / "summary.csv", render(summary, OutputFormat::csv));
   write_file_atomic(dir / "selfprop.csv", render(selfprop_table(res.waves), OutputFormat::csv));

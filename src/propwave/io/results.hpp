@@ -53,8 +53,9 @@ std::vector<std::string> merge_other_solver_row(const std::filesystem::path& dir
                                                 const StudyConfig& cfg);
 
 // summary.csv, summary.json (rows + resolved inputs + versions), selfprop.csv, openwater.csv;
-// the rows include DIR's other_solvers records.
+// the rows include 'others', DIR's other_solvers records (other_solver_rows(dir)).
 void write_study_tables(const std::filesystem::path& dir, const StudyConfig& cfg,
-                        const StudyResult& res, const nlohmann::json& inputs);
+                        const StudyResult& res, const nlohmann::json& inputs,
+                        const std::vector<CaseSummary>& others);
 
 }  // namespace propwave::io
