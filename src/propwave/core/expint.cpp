@@ -35,7 +35,7 @@ std::complex<double> series(std::complex<double> zc) {
     sum.im += add.im;
     if (add.re * add.re + add.im * add.im < 1e-34 * (sum.re * sum.re + sum.im * sum.im) && n > 2) break;
   }
-  const std::complex<double> lg = std::log(zc);
+  const std::complex<double> lg = fast_log(zc);
   return {-euler_gamma - lg.real() - sum.re, -lg.imag() - sum.im};
 }
 
@@ -59,12 +59,12 @@ std::complex<double> continued_fraction(std::complex<double> zc) {
 }  // namespace
 
 std::complex<double> expint_e1(std::complex<double> z) {
-  const double r = std::abs(z);
-  if (r == 0.0) throw NumericalError("expint_e1: E1(0) is infinite");
+  const double r2 = z.real() * z.real() + z.imag() * z.imag();
+  if (r2 == 0.0) throw NumericalError("expint_e1: E1(0) is infinite");
   // The series is accurate where |E1| is not much smaller than e^{|z|} eps: near the origin
   // and close to the negative real axis. Elsewhere the continued fraction converges quickly.
   const bool near_cut = z.real() < 0.0 && std::abs(z.imag()) < 6.0;
-  if (r <= 3.0 || near_cut) {
+  if (r2 <= 9.0 || near_cut) {
     std::complex<double> zz = z;
     if (zz.imag() == 0.0 && zz.real() < 0.0) zz = {zz.real(), +0.0};
     return series(zz);

@@ -172,6 +172,9 @@ std::shared_ptr<const StripSetup> make_strip(const std::shared_ptr<const Hull>& 
     o.panels = static_cast<int>(t->integer_or("panels", 16, 4, 200, "panels per half section, 4 to 200"));
     o.multipoles = static_cast<int>(t->integer_or("multipoles", 10, 2, 40, "multipole terms, 2 to 40"));
     o.irregular_guard = t->number_in("irregular_guard", 0.85, 0.0, 10.0, "a fraction of the first irregular frequency (0 switches it off)");
+    o.diffraction = t->choice("diffraction_frequency", {"wave", "encounter"}, std::string("wave")) == "encounter"
+                        ? DiffractionFrequency::encounter
+                        : DiffractionFrequency::wave;
     o.smith_correction = t->bool_or("smith_correction", true);
     t->finish();
   }
@@ -318,6 +321,7 @@ nlohmann::json resolved_inputs(const StudyConfig& cfg) {
     j["hull"] = {{"file", cfg.hull_file}, {"stations", cfg.strip->model.sections.size()},
                  {"strip_theory", {{"method", o.method == SectionMethod::frank ? "frank" : "lewis"}, {"panels", o.panels},
                                    {"multipoles", o.multipoles}, {"irregular_guard", o.irregular_guard},
+                                   {"diffraction_frequency", o.diffraction == DiffractionFrequency::wave ? "wave" : "encounter"},
                                    {"smith_correction", o.smith_correction}}}};
   }
   const Ship& s = cfg.ship;

@@ -21,10 +21,10 @@ Eigen::Vector2d from_plane(cd w) { return {w.real(), -w.imag()}; }
 
 // Wave part of the free-surface Green function in complex form,
 // H(s) = e^{iKs} [E1(iKs) + i pi sgn(Re s)], s = w - conj(w_source), Im s > 0.
-cd wave_H(cd s, double K) {
-  const cd iKs = I * K * s;
-  return std::exp(iKs) * (expint_e1(iKs) + I * (s.real() >= 0.0 ? pi : -pi));
+cd wave_H(cd s, double K, cd e_iKs) {
+  return e_iKs * (expint_e1(I * K * s) + I * (s.real() >= 0.0 ? pi : -pi));
 }
+cd wave_H(cd s, double K) { return wave_H(s, K, std::exp(I * K * s)); }
 
 struct Panel {
   cd a, b, mid, e, n;  // ends, midpoint, unit direction e^{i beta}, unit normal into the fluid
@@ -55,12 +55,12 @@ struct NodeTerms {
 NodeTerms node_terms(cd z, cd node, double K) {
   NodeTerms t;
   t.w = z - node;
-  t.Lw = std::log(t.w);
+  t.Lw = fast_log(t.w);
   t.s = z - std::conj(node);
-  t.Ls = std::log(t.s);
+  t.Ls = fast_log(t.s);
   if (std::isfinite(K)) {
-    t.H = wave_H(t.s, K);
     t.E = std::exp(I * K * t.s);
+    t.H = wave_H(t.s, K, t.E);
   }
   return t;
 }
@@ -71,7 +71,7 @@ struct Influence {
 };
 
 Influence influence(const Panel& p, const NodeTerms& A, const NodeTerms& B, double K) {
-  const cd Lwb = A.Lw + std::log(B.w / A.w);  // continuous along the panel
+  const cd Lwb = A.Lw + fast_log(B.w / A.w);  // continuous along the panel
   const cd ce = std::conj(p.e);
   Influence f;
   // Rankine part ln(w) - ln(s): phi = 0 on the free surface (the K -> infinity limit).
@@ -285,18 +285,25 @@ HeaveRadiation lewis_heave(const LewisForm& f, double omega, double g, double rh
   //   F_m = zeta^{-2m} - i K M [zeta^{-(2m-1)}/(2m-1) - a1 zeta^{-(2m+1)}/(2m+1)
   //                             - 3 a3 zeta^{-(2m+3)}/(2m+3)],  phi_m = Re F_m.
   // At infinite frequency the bracket alone (phi = 0 on the free surface).
+  // zeta^{-p} by repeated squaring (std::pow with a real exponent goes through clog).
+  auto ipow_inv = [](cd zeta, int p) {
+    cd base = 1.0 / zeta, r = 1.0;
+    for (; p > 0; p >>= 1, base *= base)
+      if (p & 1) r *= base;
+    return r;
+  };
   auto dF = [&](int m, cd zeta) {
-    const double n2 = 2.0 * m;
-    const cd br = -std::pow(zeta, -n2) + f.a1 * std::pow(zeta, -n2 - 2) + 3.0 * f.a3 * std::pow(zeta, -n2 - 4);
+    const int n2 = 2 * m;
+    const cd br = -ipow_inv(zeta, n2) + f.a1 * ipow_inv(zeta, n2 + 2) + 3.0 * f.a3 * ipow_inv(zeta, n2 + 4);
     if (!finite) return I * br;
-    return -n2 * std::pow(zeta, -n2 - 1) - I * K * f.M * br;
+    return -static_cast<double>(n2) * ipow_inv(zeta, n2 + 1) - I * K * f.M * br;
   };
   auto Fm = [&](int m, cd zeta) {
-    const double n2 = 2.0 * m;
-    const cd br = std::pow(zeta, -(n2 - 1)) / (n2 - 1) - f.a1 * std::pow(zeta, -(n2 + 1)) / (n2 + 1) -
-                  3.0 * f.a3 * std::pow(zeta, -(n2 + 3)) / (n2 + 3);
+    const int n2 = 2 * m;
+    const cd br = ipow_inv(zeta, n2 - 1) / static_cast<double>(n2 - 1) - f.a1 * ipow_inv(zeta, n2 + 1) / static_cast<double>(n2 + 1) -
+                  3.0 * f.a3 * ipow_inv(zeta, n2 + 3) / static_cast<double>(n2 + 3);
     if (!finite) return I * br;
-    return std::pow(zeta, -n2) - I * K * f.M * br;
+    return ipow_inv(zeta, n2) - I * K * f.M * br;
   };
   const int unknowns = M + (finite ? 1 : 0);
   const int npts = std::max(4 * unknowns, 48);

@@ -92,20 +92,31 @@ HeadSeaResponse head_sea_response(const StripModel& m, const StripOptions& opt, 
     const SubmergedSection& s = m.sections[i];
     bwl[i] = 2.0 * s.half_beam_wl_m;
     if (s.area_m2 <= 1e-9 * m.lpp_m * m.lpp_m || s.lobes.empty()) continue;
-    bool lewis = opt.method == SectionMethod::lewis && s.pierces_waterline();
-    if (!lewis && s.pierces_waterline() && opt.irregular_guard > 0) {
-      const double wirr = first_irregular_frequency(bwl[i], s.depth_m, g);
-      lewis = w > opt.irregular_guard * wirr;
-    }
-    HeaveRadiation h = lewis ? lewis_heave(lewis_form(s.half_beam_wl_m, s.depth_m, s.area_m2), w, g, rho, opt.multipoles)
-                             : frank_heave(s.lobes, w, g, rho, opt.panels);
-    if (lewis) r.sections_lewis += 1;
+    // The section's method at a frequency: its Lewis form when asked for, or when Frank would
+    // be too close to the section's first irregular frequency.
+    const double wirr = s.pierces_waterline() ? first_irregular_frequency(bwl[i], s.depth_m, g) : 0.0;
+    auto uses_lewis = [&](double freq) {
+      if (!s.pierces_waterline()) return false;
+      return opt.method == SectionMethod::lewis || (opt.irregular_guard > 0 && freq > opt.irregular_guard * wirr);
+    };
+    auto radiation = [&](double freq) {
+      return uses_lewis(freq) ? lewis_heave(lewis_form(s.half_beam_wl_m, s.depth_m, s.area_m2), freq, g, rho, opt.multipoles)
+                              : frank_heave(s.lobes, freq, g, rho, opt.panels);
+    };
+    const HeaveRadiation h = radiation(w);
+    if (uses_lewis(w)) r.sections_lewis += 1;
     a[i] = h.added_mass;
     b[i] = h.damping;
     for (std::size_t p = 0; p < h.midpoints.size(); ++p) {
       const double ez = std::exp(k * h.midpoints[p].y()) * h.normals[p].y() * h.lengths[p];
       Ifk[i] += 2.0 * ez;                    // int_C e^{kz} n_z dl, both halves
-      Id[i] += 2.0 * h.potential[p] * ez;    // int_C psi_3 e^{kz} n_z dl
+    }
+    // The potential Green's theorem pairs with the diffraction potential: at omega0 by default
+    // (DiffractionFrequency, strip_theory.hpp), a second section solve.
+    const HeaveRadiation hd = opt.diffraction == DiffractionFrequency::encounter ? h : radiation(w0);
+    for (std::size_t p = 0; p < hd.midpoints.size(); ++p) {
+      const double ez = std::exp(k * hd.midpoints[p].y()) * hd.normals[p].y() * hd.lengths[p];
+      Id[i] += 2.0 * hd.potential[p] * ez;   // int_C psi_3 e^{kz} n_z dl
     }
   }
   const auto& x = m.x;

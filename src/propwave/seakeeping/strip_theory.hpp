@@ -2,7 +2,8 @@
 // Coupled heave and pitch in regular head waves at forward speed by strip theory:
 // Salvesen, Tuck & Faltinsen (1970), "Ship motions and sea loads", Trans. SNAME 78, with
 // Froude-Krylov plus diffraction excitation (the diffraction force from the sections'
-// radiation potentials by Green's theorem, STF sec. 3), the speed terms of STF's
+// radiation potentials by Green's theorem, STF sec. 3; the potentials at the wave frequency
+// by default, see DiffractionFrequency), the speed terms of STF's
 // coefficients, and transom terms left out (the KCS transom is above the waterline at the
 // design draft; a warning is recorded when the aftmost section carries area).
 // Added resistance by Gerritsma & Beukelman (1972), "Analysis of the resistance increase in
@@ -34,6 +35,17 @@ struct StripShip {
 
 enum class SectionMethod { frank, lewis };
 
+// The frequency in the free-surface condition of the sections' diffraction problem.
+//  * wave: the incident wave's omega0. With the diffraction potential varying along the hull
+//    like the incident wave, e^{ikx}, the moving-frame condition (i omega_e - U d/dx)^2 phi
+//    + g phi_z = 0 becomes -omega0^2 phi + g phi_z = 0, so the 2-D radiation potential that
+//    Green's theorem pairs with the diffraction potential is the one at omega0 (one more
+//    section solve per frequency). The consistent form; the default.
+//  * encounter: the radiation potential at omega_e, as in STF (1970), who drop the U d/dx
+//    terms of the free-surface condition (an approximation of order U k / omega_e, 0.38 for
+//    the KCS at Fr 0.26 and lambda/L 1.15).
+enum class DiffractionFrequency { wave, encounter };
+
 struct StripOptions {
   SectionMethod method = SectionMethod::frank;
   int panels = 16;               // Frank panels per half section
@@ -41,6 +53,7 @@ struct StripOptions {
   // Frank above this fraction of a section's first irregular frequency switches that section
   // to its Lewis form (irregular frequencies spoil source methods there).
   double irregular_guard = 0.85;
+  DiffractionFrequency diffraction = DiffractionFrequency::wave;
   bool smith_correction = true;  // e^{-k T*} on the wave's vertical velocity in the added resistance
 };
 
