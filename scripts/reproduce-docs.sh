@@ -17,6 +17,7 @@ for v in "pivot=cg" "phase_sign=printed"; do
 done
 # Strip theory: transfer functions and added resistance of the KCS, and the study with them.
 $B rao examples/kcs_kp505/strip_theory.toml --lambda-over-L 0.5:2.0:0.025 --sigma-aw --format csv > docs/results/kcs_rao_strip_theory.csv
+$B rao examples/kcs_kp505/strip_theory.toml --lambda-over-L 0.5:2.0:0.025 --sigma-aw --format csv --set strip_theory.diffraction_frequency=encounter > docs/results/kcs_rao_strip_theory_encounter.csv
 $B rao examples/kcs_kp505/strip_theory.toml --lambda-over-L 1.0,1.15,1.3 --sigma-aw --format csv --set strip_theory.method=lewis > docs/results/kcs_rao_strip_theory_lewis.csv
 $B run examples/kcs_kp505/strip_theory.toml --out $out/strip --jobs 0 -q --format csv > docs/results/summary_strip_theory.csv
 cp $out/strip/figures/motions.png docs/figures/st_motions.png
