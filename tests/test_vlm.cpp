@@ -107,9 +107,8 @@ TEST(VlmValidation, Dtmb4119OpenWaterWithoutCalibration) {
 }
 
 // The KP505-equivalent blade against the curve it was calibrated to
-// (../shared/data/propellers/kp505_openwater_d250.csv): KT within 3 % over J = 0.3 to 0.8 (the
-// target) and 10KQ within 5 % over J = 0.5 to 0.8. Below J = 0.5 the lattice's torque falls
-// short (10 % at J = 0.3; a lift-independent section drag), docs/validation.md.
+// (../shared/data/propellers/kp505_openwater_d250.csv): the targets, KT within 3 % and 10KQ
+// within 5 % over J = 0.3 to 0.8 (residuals: docs/propeller.md).
 TEST(VlmValidation, Kp505EquivalentMatchesItsCalibrationCurve) {
   const PropellerModel m = model_of(propellers() / "kp505_equivalent.toml");
   const VlmSolver solver(Settings("test"), m);
@@ -117,9 +116,46 @@ TEST(VlmValidation, Kp505EquivalentMatchesItsCalibrationCurve) {
   for (double J : {0.3, 0.4, 0.5, 0.6, 0.7, 0.8}) {
     const auto r = solver.steady(J * 13.4 * 0.25, 13.4, fresh_water(15.0));
     EXPECT_NEAR(r.KT / kp.KT(J), 1.0, 0.03) << "J " << J;
-    if (J >= 0.5) EXPECT_NEAR(r.KQ / kp.KQ(J), 1.0, 0.05) << "J " << J;
-    else EXPECT_NEAR(r.KQ / kp.KQ(J), 1.0, 0.12) << "J " << J;
+    EXPECT_NEAR(r.KQ / kp.KQ(J), 1.0, 0.05) << "J " << J;
   }
+}
+
+// The leading-edge suction estimate is thin-aerofoil theory on Lan's chordwise layout: a leading
+// vortex of strength (pi c / M) V alpha (1 + cos(pi / 2M)) (a flat plate at incidence alpha)
+// carries the suction pi rho c V^2 alpha^2 per unit span.
+TEST(Vlm, LeadingEdgeSuctionIsThinAerofoilTheory) {
+  const PropellerGeometry g = io::read_propeller_geometry(propellers() / "dtmb4119.toml");
+  vlm::VlmSettings s;
+  s.radial = 8;
+  s.chordwise = 6;
+  const vlm::Lattice L = vlm::build_lattice(g, s);
+  const double rho = 1000, V = 7.0, alpha = 0.05, span = 0.01;
+  const double c = L.chord[3], M = L.M;
+  const double gamma1 = pi * c / M * V * alpha * (1.0 + std::cos(pi / (2.0 * M)));
+  EXPECT_NEAR(vlm::leading_edge_suction_force(L, 3, gamma1, rho, span), pi * rho * c * V * V * alpha * alpha * span, 1e-9);
+  // The tangent it acts along lies in the camber surface and points from the leading to the
+  // trailing edge.
+  for (int k : {0, 5, 20}) {
+    EXPECT_NEAR(L.chordwise[static_cast<std::size_t>(k)].dot(L.normal[static_cast<std::size_t>(k)]), 0.0, 1e-12);
+    EXPECT_GT(L.chordwise[static_cast<std::size_t>(k)].dot(L.ring[static_cast<std::size_t>(k)][3] - L.ring[static_cast<std::size_t>(k)][0]), 0.0);
+  }
+}
+
+// Taking the suction off (the default, leading_edge_suction = 0) raises the torque where the
+// sections work off their ideal incidence (heavy loading) and leaves it nearly unchanged at
+// the DTMB 4119's design advance ratio, where there is little suction to lose; the thrust
+// falls a little (the suction points forward along the chord).
+TEST(Vlm, LosingTheLeadingEdgeSuctionMattersOffDesignOnly) {
+  const PropellerModel m = model_of(propellers() / "dtmb4119.toml");
+  Settings full = lattice(12, 8), lost = lattice(12, 8);
+  full.set("leading_edge_suction", 1.0);
+  lost.set("leading_edge_suction", 0.0);
+  auto at = [&](const Settings& s, double J) { return VlmSolver(s, m).steady(J * 10 * m.diameter_m, 10, fresh_water(15)); };
+  const auto f5 = at(full, 0.5), l5 = at(lost, 0.5), f8 = at(full, 0.833), l8 = at(lost, 0.833);
+  EXPECT_GT(l5.KQ / f5.KQ, 1.04);
+  EXPECT_LT(l5.KT / f5.KT, 1.0);
+  EXPECT_NEAR(l8.KQ / f8.KQ, 1.0, 0.01);
+  EXPECT_NEAR(l8.KT / f8.KT, 1.0, 0.005);
 }
 
 TEST(Vlm, ConvergesWithPanels) {

@@ -15,6 +15,11 @@ double section_drag_coefficient(double re, double t_c) {
   return 2.0 * (1.0 + 2.0 * t_c) * (0.044 / std::pow(re, 1.0 / 6.0) - 5.0 / std::pow(re, 2.0 / 3.0));
 }
 
+double leading_edge_suction_force(const Lattice& L, int strip, double gamma_leading, double rho, double span) {
+  const double c = L.chord[static_cast<std::size_t>(strip)], e = 1.0 + std::cos(pi / (2.0 * L.M));
+  return rho * L.M * L.M * gamma_leading * gamma_leading / (pi * c * e * e) * span;
+}
+
 Lattice build_lattice(const PropellerGeometry& g, const VlmSettings& s) {
   if (s.radial < 3 || s.chordwise < 2)
     throw InputError("vlm", "radial_panels, chordwise_panels", std::to_string(s.radial) + ", " + std::to_string(s.chordwise),
@@ -64,6 +69,7 @@ Lattice build_lattice(const PropellerGeometry& g, const VlmSettings& s) {
   L.ring.resize(nr);
   L.cp.resize(nr);
   L.normal.resize(nr);
+  L.chordwise.resize(nr);
   L.area.resize(nr);
   L.te.assign(static_cast<std::size_t>(L.Z), std::vector<Eigen::Vector3d>(static_cast<std::size_t>(L.N) + 1));
   for (int b = 0; b < L.Z; ++b) {
@@ -78,6 +84,8 @@ Lattice build_lattice(const PropellerGeometry& g, const VlmSettings& s) {
         L.normal[k] = g.camber_normal(rm, cps[static_cast<std::size_t>(i)], b);
         const auto& q = L.ring[k];
         L.area[k] = 0.5 * ((q[2] - q[0]).cross(q[3] - q[1])).norm();
+        const Eigen::Vector3d along = 0.5 * ((q[3] - q[0]) + (q[2] - q[1]));
+        L.chordwise[k] = (along - along.dot(L.normal[k]) * L.normal[k]).normalized();
         if (s.thickness) {
           const double sa = sn[static_cast<std::size_t>(i)], sb = sn[static_cast<std::size_t>(i) + 1];
           const double c = g.chord(rm), t0 = g.t0_c(rm) * c;

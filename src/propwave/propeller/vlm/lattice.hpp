@@ -27,6 +27,11 @@ struct VlmSettings {
   int near_rows = 24;             // wake rows kept at full time resolution
   int rows_per_level = 8;         // rows kept at each coarser level (2, 4, 8, ... steps per row)
   int far_update_every = 4;       // far-wake velocities (rows of 4 steps or more) recomputed every k steps
+  // Fraction of the thin-wing leading-edge suction that the sections realise: 1 = inviscid
+  // (all of it, implicit in the Kutta-Joukowski forces), 0 = none (the suction estimated from
+  // the leading vortex is taken off, leaving the force normal to the camber surface there);
+  // docs/models.md, "Leading-edge suction".
+  double leading_edge_suction = 0.0;
   double steady_wake_step_deg = 7.5;
   int steady_iterations = 6;      // wake-alignment iterations in the steady mode
 };
@@ -40,6 +45,8 @@ struct Lattice {
   // Ring (blade b, strip j, chordwise i): index ((b * N) + j) * M + i. Blade frame.
   std::vector<std::array<Eigen::Vector3d, 4>> ring;  // A lead j, B lead j+1, C trail j+1, D trail j
   std::vector<Eigen::Vector3d> cp, normal;
+  std::vector<Eigen::Vector3d> chordwise;            // unit tangent of the ring, leading to trailing edge, normal to 'normal'
+
   std::vector<double> area;
   std::vector<std::vector<Eigen::Vector3d>> te;      // per blade, N + 1 trailing-edge nodes (wake start)
   std::vector<double> r_mid, dr, chord, t_c;         // per strip
@@ -54,8 +61,16 @@ struct Lattice {
 
 Lattice build_lattice(const PropellerGeometry& g, const VlmSettings& s);
 
-// Section drag coefficient from the ITTC 1957 friction line with a thickness form factor:
-// C_D = 2 C_F (1 + 2 t/c), C_F = 0.075 / (log10 Re - 2)^2, Re >= 1e5.
+// Section drag coefficient of the ITTC 1978 method: C_D = 2 (1 + 2 t/c) (0.044 / Re^(1/6) -
+// 5 / Re^(2/3)), Re >= 1e5.
 double section_drag_coefficient(double reynolds, double t_c);
+
+// Leading-edge suction force [N] of strip j (span 'span' [m]) from the net strength of its
+// leading spanwise vortex, by thin-aerofoil theory on Lan's chordwise layout: near the leading
+// edge gamma(theta) sin(theta) -> 4 V A0, so the leading vortex (a Chebyshev sample of weight
+// (pi c / 2M) sin(theta_1), theta_1 = pi / 2M) carries Gamma_1 = (pi c / M) V A0 (1 + cos theta_1),
+// and the suction pi rho c V^2 A0^2 per unit span becomes rho M^2 Gamma_1^2 / (pi c (1 + cos theta_1)^2).
+// It acts along the camber line towards the leading edge.
+double leading_edge_suction_force(const Lattice& L, int strip, double gamma_leading, double rho, double span);
 
 }  // namespace propwave::vlm

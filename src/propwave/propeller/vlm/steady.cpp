@@ -164,7 +164,10 @@ SteadyResult solve_steady(const Lattice& L, const VlmSettings& s, const Operatin
         // Spanwise segment at the ring's leading edge: net strength gamma_i - gamma_{i-1}.
         const double g_span = gamma(k) - (i > 0 ? gamma(k - 1) : 0.0);
         const Eigen::Vector3d dl = q[1] - q[0], mid = 0.5 * (q[0] + q[1]);
-        const Eigen::Vector3d F = rho * g_span * velocity_at(mid).cross(dl);
+        Eigen::Vector3d F = rho * g_span * velocity_at(mid).cross(dl);
+        if (i == 0 && s.leading_edge_suction < 1.0)  // the unrealised part of the suction
+          F += (1.0 - s.leading_edge_suction) * leading_edge_suction_force(L, j, gamma(k), rho, dl.norm()) *
+               L.chordwise[static_cast<std::size_t>(k)];
         loads.force += F;
         loads.moment += mid.cross(F);
         // Chordwise segment on the strip's outer side: net strength gamma_j - gamma_{j+1}.

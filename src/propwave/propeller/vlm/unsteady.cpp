@@ -34,6 +34,7 @@ struct BoundSegment {
   int blade, a_ring, b_ring;  // strength = Gamma[a_ring] - Gamma[b_ring] (b_ring < 0: none)
   Eigen::Vector3d p0, p1;     // blade frame
   int cp_ring;                // whose control point's wake velocity it uses
+  bool leading;               // the strip's leading spanwise vortex (carries the leading-edge suction)
 };
 
 }  // namespace
@@ -79,8 +80,8 @@ UnsteadyOutput run_unsteady(const Lattice& L, const VlmSettings& s, const Solver
       for (int i = 0; i < L.M; ++i) {
         const int k = L.index(b, j, i);
         const auto& q = L.ring[static_cast<std::size_t>(k)];
-        segs.push_back({b, k, i > 0 ? k - 1 : -1, q[0], q[1], k});
-        segs.push_back({b, k, j + 1 < L.N ? k + L.M : -1, q[1], q[2], k});
+        segs.push_back({b, k, i > 0 ? k - 1 : -1, q[0], q[1], k, i == 0});
+        segs.push_back({b, k, j + 1 < L.N ? k + L.M : -1, q[1], q[2], k, false});
       }
   // Bound-induced velocity at the segment midpoints per unit ring strength (blade frame).
   const auto NS = static_cast<Eigen::Index>(segs.size());
@@ -223,7 +224,11 @@ UnsteadyOutput run_unsteady(const Lattice& L, const VlmSettings& s, const Solver
       const auto ii = static_cast<Eigen::Index>(i);
       const Eigen::Vector3d v = rq.inflow.velocity(mid, t) - st.velocity_at(mid) + vw[static_cast<std::size_t>(sg.cp_ring)] +
                                 Rb * (Eigen::Vector3d(vbx(ii), vby(ii), vbz(ii)) + src_seg[i]);
-      const Eigen::Vector3d f = rho * g * v.cross(p1 - p0);
+      Eigen::Vector3d f = rho * g * v.cross(p1 - p0);
+      if (sg.leading && s.leading_edge_suction < 1.0)  // the unrealised part of the suction
+        f += (1.0 - s.leading_edge_suction) *
+             leading_edge_suction_force(L, (sg.a_ring % NM) / L.M, g, rho, (p1 - p0).norm()) *
+             (Rb * L.chordwise[static_cast<std::size_t>(sg.a_ring)]);
       F += f;
       M += (mid - st.hub).cross(f);
       blade_T[static_cast<std::size_t>(sg.blade)] += f.dot(axis);
