@@ -12,6 +12,7 @@
 //   core_D            vortex core radius / D (capped by the lattice)      0.002
 //   thickness         other blades' source lattices                       true
 //   viscous           ITTC-78 section drag                                true
+//   leading_edge_suction  fraction of the thin-wing suction realised      0
 //   wake_alignment    "momentum" (inflow + mean induced) or "inflow"      "momentum"
 //   wake_revolutions  wake length kept                                    8
 //   near_rows         single-step wake rows kept                          24
