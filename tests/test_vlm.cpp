@@ -213,7 +213,8 @@ TEST(Vlm, NeedsAGeometry) {
 // meanline with f0 = t0/2), against the B-series polynomials (Oosterveld & van Oossanen 1975,
 // ../shared/data/propellers/wageningen_b_coefficients.csv). The target (KT 6 %, 10KQ 8 %
 // over J 0.3 to 0.9) is NOT met: thin-wing theory gives flat-faced (ogival) sections more lift
-// than they develop, KT is 11 to 17 % high over J 0.3 to 0.7 and more above (lattice 24 x 8;
+// than they develop, KT is 9 to 17 % high over J 0.3 to 0.7 and more above, while the torque
+// for the thrust (10KQ/KT) agrees within 2 % (lattice 24 x 8;
 // the default 16 x 8 lattice meets a near-singular wake crossing on this skewed and raked
 // blade at J = 0.3 and gives 0.49 instead of 0.42, docs/validation.md). This test pins
 // the present accuracy (and fails if it drifts); docs/validation.md reports the disagreement.
@@ -242,8 +243,10 @@ TEST(VlmValidation, WageningenB580AgainstThePolynomialsKnownDeviation) {
   const VlmSolver solver(lattice(24, 8), m);
   for (double J : {0.3, 0.5, 0.7}) {
     const auto r = solver.steady(J * 12.0 * 0.25, 12.0, fresh_water(15));
-    EXPECT_NEAR(r.KT / poly(kt, J), 1.14, 0.06) << "J " << J;   // 11 to 17 % high
-    EXPECT_NEAR(r.KQ / poly(kq, J), 1.08, 0.12) << "J " << J;
+    EXPECT_NEAR(r.KT / poly(kt, J), 1.13, 0.06) << "J " << J;   // 9 to 17 % high
+    EXPECT_NEAR(r.KQ / poly(kq, J), 1.14, 0.07) << "J " << J;   // 9 to 19 % high
+    // but the torque for the thrust is right: 10KQ/KT within 3 % of the polynomials'
+    EXPECT_NEAR((r.KQ / r.KT) / (poly(kq, J) / poly(kt, J)), 1.0, 0.03) << "J " << J;
   }
 }
 
