@@ -1,0 +1,57 @@
+#!/usr/bin/env python3
+"""Figure of docs/validation.md section 4: the KCS's heave and pitch by strip theory with the
+sections' diffraction problem at the wave frequency (the default) and at the encounter
+frequency (STF 1970), against the source's 3-D table.
+
+    python3 tools/plot_strip_variants.py WAVE.csv ENCOUNTER.csv REFERENCE.csv OUT.png
+
+WAVE.csv and ENCOUNTER.csv are `propwave rao --format csv` outputs; REFERENCE.csv has the
+columns lambda_L, heave_amp, heave_phase, pitch_amp, pitch_phase (method.md's convention).
+"""
+import csv
+import math
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def read(path):
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
+    return {k: [float(r[k]) for r in rows] for k in rows[0]}
+
+
+def shown(key, values):
+    # pitch lags drawn in [-pi/2, 3pi/2) so that the curve does not jump at +-pi
+    if key != "pitch_phase":
+        return values
+    return [v + 2 * math.pi if v < -0.5 * math.pi else v for v in values]
+
+
+def main(wave, encounter, reference, out):
+    w, e, ref = read(wave), read(encounter), read(reference)
+    fig, axs = plt.subplots(2, 2, figsize=(10, 6.5), sharex=True)
+    for ax, key, label in [(axs[0][0], "heave_amp", "heave $z_a/\\zeta_a$"),
+                           (axs[0][1], "pitch_amp", "pitch $\\theta_a/(k\\zeta_a)$"),
+                           (axs[1][0], "heave_phase", "heave lag $\\phi_h$ [rad]"),
+                           (axs[1][1], "pitch_phase", "pitch lag $\\phi_p$ [rad]")]:
+        ax.plot(w["lambda_L"], shown(key, w[key]), "b-", label="diffraction at $\\omega_0$ (default)")
+        ax.plot(e["lambda_L"], shown(key, e[key]), "g--", label="diffraction at $\\omega_e$ (STF 1970)")
+        ax.plot(ref["lambda_L"], shown(key, ref[key]), "rs", label="source's 3-D table")
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
+    for ax in axs[1]:
+        ax.set_xlabel("$\\lambda/L$")
+    axs[0][0].legend(fontsize=8)
+    fig.suptitle("KCS, Fr 0.26, head waves: strip theory's two diffraction frequencies")
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 5:
+        sys.exit(__doc__)
+    main(*sys.argv[1:])
