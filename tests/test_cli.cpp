@@ -213,6 +213,20 @@ TEST(CliBadInput, OpenwaterUnknownSetting) {
                 {"radial_pannels"}, d);
 }
 
+TEST(CliBadInput, LeadingEdgeSuctionOutOfRange) {
+  TempDir d;
+  expect_exit_2("openwater '" + (source_dir() / "examples/propellers/dtmb4119.toml").string() +
+                    "' --solver vlm --J 0.7 --setting leading_edge_suction=2",
+                {"leading_edge_suction", "2", "[0, 1]"}, d);
+}
+
+TEST(CliBadInput, UnknownDiffractionFrequency) {
+  TempDir d;
+  expect_exit_2("rao '" + (source_dir() / "examples/kcs_kp505/strip_theory.toml").string() +
+                    "' --lambda-over-L 1.0 --set strip_theory.diffraction_frequency=sideways",
+                {"strip_theory.toml", "strip_theory.diffraction_frequency", "sideways", "\"wave\""}, d);
+}
+
 TEST(CliBadInput, VlmWithoutAGeometry) {
   TempDir d;
   auto file = copy_example(d);
