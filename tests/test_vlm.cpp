@@ -214,9 +214,9 @@ TEST(Vlm, NeedsAGeometry) {
 // ../shared/data/propellers/wageningen_b_coefficients.csv). The target (KT 6 %, 10KQ 8 %
 // over J 0.3 to 0.9) is NOT met: thin-wing theory gives flat-faced (ogival) sections more lift
 // than they develop, KT is 9 to 17 % high over J 0.3 to 0.7 and more above, while the torque
-// for the thrust (10KQ/KT) agrees within 2 % (lattice 24 x 8;
-// the default 16 x 8 lattice meets a near-singular wake crossing on this skewed and raked
-// blade at J = 0.3 and gives 0.49 instead of 0.42, docs/validation.md). This test pins
+// for the thrust (10KQ/KT) agrees within 2 % (lattice 24 x 8; on the default 16 x 8 lattice
+// two control points near this skewed blade's tip fall outside their rings and K_T is 18 %
+// higher still, docs/validation.md). This test pins
 // the present accuracy (and fails if it drifts); docs/validation.md reports the disagreement.
 TEST(VlmValidation, WageningenB580AgainstThePolynomialsKnownDeviation) {
   std::ifstream in(shared_dir() / "data/propellers/wageningen_b_coefficients.csv");
