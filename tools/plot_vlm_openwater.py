@@ -1,0 +1,70 @@
+#!/usr/bin/env python3
+"""Figure of docs/validation.md section 6: the vortex lattice's open-water points against the
+reference data of the three propellers.
+
+    python3 tools/plot_vlm_openwater.py SHARED_DATA DOCS_RESULTS OUT.png
+
+SHARED_DATA is ../shared/data (the DTMB 4119 measurements, the B-series polynomials and the
+KP505 curve are read from its propellers/ folder); DOCS_RESULTS holds the lattice's
+vlm_dtmb4119.csv, vlm_b5_80.csv and vlm_kp505_equivalent.csv (`propwave openwater --format csv`).
+"""
+import csv
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def read(path):
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
+    return {k: [float(r[k]) for r in rows] for k in rows[0]}
+
+
+def b_series(path, J, pd=1.0, ae=0.8, z=5):
+    """K_T and 10 K_Q of the Wageningen polynomials (Oosterveld & van Oossanen 1975)."""
+    terms = {"KT": [], "KQ": []}
+    with open(path, newline="") as f:
+        for r in csv.DictReader(line for line in f if not line.startswith("#")):
+            terms[r["coef"]].append([float(r[k]) for k in ("C", "s", "t", "u", "v")])
+    def poly(kind, j):
+        return sum(c * j ** s * pd ** t * ae ** u * z ** v for c, s, t, u, v in terms[kind])
+    return [poly("KT", j) for j in J], [10 * poly("KQ", j) for j in J]
+
+
+def panel(ax, title, ref_J, ref_kt, ref_kq, ref_label, lat):
+    ax.plot(ref_J, ref_kt, "k-", label=f"$K_T$, {ref_label}")
+    ax.plot(ref_J, ref_kq, "k--", label=f"$10K_Q$, {ref_label}")
+    ax.plot(lat["J"], lat["KT"], "bo", label="$K_T$, vlm")
+    ax.plot(lat["J"], lat["10KQ"], "rs", label="$10K_Q$, vlm")
+    ax.set_title(title, fontsize=10)
+    ax.set_xlabel("J")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+
+
+def main(shared, results, out):
+    props = os.path.join(shared, "propellers")
+    fig, axs = plt.subplots(1, 3, figsize=(13, 4.2))
+    m = read(os.path.join(props, "dtmb4119_openwater.csv"))
+    panel(axs[0], "DTMB 4119 (no calibration)", m["J"], m["KT"], m["10KQ"], "measured",
+          read(os.path.join(results, "vlm_dtmb4119.csv")))
+    J = [0.25 + 0.01 * i for i in range(71)]
+    kt, kq = b_series(os.path.join(props, "wageningen_b_coefficients.csv"), J)
+    panel(axs[1], "Wageningen B5-80, P/D 1.0", J, kt, kq, "B-series polynomials",
+          read(os.path.join(results, "vlm_b5_80.csv")))
+    k = read(os.path.join(props, "kp505_openwater_d250.csv"))
+    panel(axs[2], "KP505-equivalent (calibrated)", k["J"], k["KT"], k["10KQ"], "KP505",
+          read(os.path.join(results, "vlm_kp505_equivalent.csv")))
+    fig.suptitle("Vortex lattice, steady open water (leading-edge suction off)")
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 4:
+        sys.exit(__doc__)
+    main(*sys.argv[1:])
