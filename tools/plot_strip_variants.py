@@ -8,20 +8,13 @@ frequency (STF 1970), against the source's 3-D table.
 WAVE.csv and ENCOUNTER.csv are `propwave rao --format csv` outputs; REFERENCE.csv has the
 columns lambda_L, heave_amp, heave_phase, pitch_amp, pitch_phase (method.md's convention).
 """
-import csv
 import math
-import sys
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-
-
-def read(path):
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
-    return {k: [float(r[k]) for r in rows] for k in rows[0]}
+from plot_common import read_columns as read, run, save  # noqa: E402
 
 
 def shown(key, values):
@@ -47,11 +40,8 @@ def main(wave, encounter, reference, out):
         ax.set_xlabel("$\\lambda/L$")
     axs[0][0].legend(fontsize=8)
     fig.suptitle("KCS, Fr 0.26, head waves: strip theory's two diffraction frequencies")
-    fig.tight_layout()
-    fig.savefig(out, dpi=110)
+    save(fig, out)
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 5:
-        sys.exit(__doc__)
-    main(*sys.argv[1:])
+    run(main, 4, __doc__)

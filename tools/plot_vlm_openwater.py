@@ -10,18 +10,12 @@ vlm_dtmb4119.csv, vlm_b5_80.csv and vlm_kp505_equivalent.csv (`propwave openwate
 """
 import csv
 import os
-import sys
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-
-
-def read(path):
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
-    return {k: [float(r[k]) for r in rows] for k in rows[0]}
+from plot_common import read_columns as read, run, save  # noqa: E402
 
 
 def b_series(path, J, pd=1.0, ae=0.8, z=5):
@@ -60,11 +54,8 @@ def main(shared, results, out):
     panel(axs[2], "KP505-equivalent (calibrated)", k["J"], k["KT"], k["10KQ"], "KP505",
           read(os.path.join(results, "vlm_kp505_equivalent.csv")))
     fig.suptitle("Vortex lattice, steady open water (leading-edge suction off)")
-    fig.tight_layout()
-    fig.savefig(out, dpi=110)
+    save(fig, out)
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 4:
-        sys.exit(__doc__)
-    main(*sys.argv[1:])
+    run(main, 3, __doc__)
