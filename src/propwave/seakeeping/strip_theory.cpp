@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <optional>
 
 #include "propwave/core/constants.hpp"
 #include "propwave/core/error.hpp"
@@ -113,7 +114,9 @@ HeadSeaResponse head_sea_response(const StripModel& m, const StripOptions& opt, 
     }
     // The potential Green's theorem pairs with the diffraction potential: at omega0 by default
     // (DiffractionFrequency, strip_theory.hpp), a second section solve.
-    const HeaveRadiation hd = opt.diffraction == DiffractionFrequency::encounter ? h : radiation(w0);
+    std::optional<HeaveRadiation> at_w0;
+    if (opt.diffraction == DiffractionFrequency::wave) at_w0 = radiation(w0);
+    const HeaveRadiation& hd = at_w0 ? *at_w0 : h;
     for (std::size_t p = 0; p < hd.midpoints.size(); ++p) {
       const double ez = std::exp(k * hd.midpoints[p].y()) * hd.normals[p].y() * hd.lengths[p];
       Id[i] += 2.0 * hd.potential[p] * ez;   // int_C psi_3 e^{kz} n_z dl
