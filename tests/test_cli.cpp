@@ -461,3 +461,20 @@ TEST(CliBadInput, VlmWithoutAGeometry) {
   EXPECT_EQ(r.rc, 2);
   EXPECT_NE(r.err.find("propeller.geometry"), std::string::npos) << r.err;
 }
+
+TEST(Cli, RaoWithTheRankineFreeSurface) {
+  TempDir d;
+  const auto r = run_cli("rao '" + (example_dir() / "strip_theory.toml").string() +
+                             "' --set motions.source=panel --set panel.free_surface=rankine --lambda-over-L 1.15 --format csv -q",
+                         d);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.out.find("lambda_L,omega_e,heave_amp"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\n1.15,4.36"), std::string::npos) << r.out;
+}
+
+TEST(CliBadInput, PanelFreeSurfaceUnknown) {
+  TempDir d;
+  expect_exit_2("rao '" + (example_dir() / "strip_theory.toml").string() +
+                    "' --set motions.source=panel --set panel.free_surface=kelvin --lambda-over-L 1.0",
+                {"panel.free_surface", "kelvin", "rankine"}, d);
+}

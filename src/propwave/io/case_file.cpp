@@ -208,6 +208,16 @@ std::shared_ptr<const PanelSetup> make_panel(const std::shared_ptr<const StripSe
                                      ? DiffractionFrequency::encounter
                                      : DiffractionFrequency::wave;
     setup->options.remove_irregular_frequencies = t->bool_or("remove_irregular_frequencies", true);
+    if (t->choice("free_surface", {"green_function", "rankine"}, std::string("green_function")) == "rankine") {
+      setup->options.free_surface = PanelOptions::FreeSurface::rankine;
+      setup->options.remove_irregular_frequencies = false;  // the Rankine method has no lid
+    }
+    RankineOptions& r = setup->rankine;
+    r.dx_L = t->number_in("rankine_dx_L", r.dx_L, 0.004, 0.1, "the free-surface panel length in Lpp, 0.004 to 0.1");
+    r.rows = static_cast<int>(t->integer_or("rankine_rows", r.rows, 4, 200, "free-surface panels across, 4 to 200"));
+    r.side_L = t->number_in("rankine_side_L", r.side_L, 0.2, 5.0, "the free surface's half width in Lpp, 0.2 to 5");
+    r.upstream_L = t->number_in("rankine_upstream_L", r.upstream_L, 0.0, 5.0, "the free surface ahead of the bow in Lpp, 0 to 5");
+    r.downstream_L = t->number_in("rankine_downstream_L", r.downstream_L, 0.1, 5.0, "the free surface behind the stern in Lpp, 0.1 to 5");
     t->finish();
   }
   setup->mesh = make_panel_mesh(strip->model, setup->options.girth_panels, setup->options.remove_irregular_frequencies);
@@ -353,7 +363,14 @@ nlohmann::json resolved_inputs(const StudyConfig& cfg) {
                           {"wetted_area_m2", cfg.panel->mesh.wetted_area_m2}, {"mesh_volume_m3", cfg.panel->mesh.volume_m3},
                           {"diffraction_frequency", o.diffraction == DiffractionFrequency::wave ? "wave" : "encounter"},
                           {"remove_irregular_frequencies", o.remove_irregular_frequencies},
-                          {"lid_points_half_hull", cfg.panel->mesh.lid_points.size()}};
+                          {"lid_points_half_hull", cfg.panel->mesh.lid_points.size()},
+                          {"free_surface", o.free_surface == PanelOptions::FreeSurface::rankine ? "rankine" : "green_function"}};
+    if (o.free_surface == PanelOptions::FreeSurface::rankine) {
+      const RankineOptions& r = cfg.panel->rankine;
+      j["hull"]["panel"]["rankine"] = {{"dx_L", r.dx_L}, {"rows", r.rows}, {"side_L", r.side_L}, {"upstream_L", r.upstream_L},
+                                       {"downstream_L", r.downstream_L}, {"beach_fraction", r.beach_fraction},
+                                       {"beach_strength", r.beach_strength}};
+    }
   }
   const Ship& s = cfg.ship;
   j["ship"] = {{"name", s.name}, {"lpp_m", s.lpp_m}, {"beam_m", s.beam_m}, {"draft_m", s.draft_m},

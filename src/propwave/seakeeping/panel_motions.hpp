@@ -31,6 +31,10 @@ struct PanelOptions {
   // Remove the irregular frequencies by the extended condition on the interior free surface
   // (make_panel_mesh's lid points); off, waves near the first one are refused instead.
   bool remove_irregular_frequencies = true;
+  // The free surface: the zero-speed Green function with STF's speed terms (this file), or
+  // the forward-speed Rankine panel method of rankine.hpp (FreeSurface::rankine, its own
+  // options in RankineSetup).
+  enum class FreeSurface { green_function, rankine } free_surface = FreeSurface::green_function;
 };
 
 // The half hull's panels (y >= 0), normals out of the hull, coordinates x from the CG,

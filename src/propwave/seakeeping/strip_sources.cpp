@@ -21,14 +21,17 @@ MotionRao PanelMotions::at(double lol) const {
     if (auto it = done_.find(lol); it != done_.end()) return it->second;
   }
   const StripSetup& st = *s_->strip;
-  const MotionRao r = head_sea_response_panel(st.model, s_->mesh, s_->options, lol, st.speed_mps, st.water).rao;
+  const MotionRao r =
+      s_->options.free_surface == PanelOptions::FreeSurface::rankine
+          ? head_sea_response_rankine(st.model, s_->mesh, s_->rankine, lol, st.speed_mps, st.water).rao
+          : head_sea_response_panel(st.model, s_->mesh, s_->options, lol, st.speed_mps, st.water).rao;
   std::lock_guard<std::mutex> lock(mutex_);
   done_.emplace(lol, r);
   return r;
 }
 
 double PanelMotions::shortest_lambda_over_L() const {
-  if (!s_->mesh.lid_points.empty()) return 0.0;
+  if (!s_->mesh.lid_points.empty() || s_->options.free_surface == PanelOptions::FreeSurface::rankine) return 0.0;
   const StripSetup& st = *s_->strip;
   const double g = st.water.gravity_mps2, U = st.speed_mps;
   const double w = 0.95 * std::sqrt(g * s_->mesh.irregular_wave_number);

@@ -9,6 +9,7 @@
 #include "propwave/resistance/resistance.hpp"
 #include "propwave/seakeeping/motion_rao.hpp"
 #include "propwave/seakeeping/panel_motions.hpp"
+#include "propwave/seakeeping/rankine.hpp"
 #include "propwave/seakeeping/strip_theory.hpp"
 
 namespace propwave {
@@ -43,11 +44,12 @@ class GerritsmaBeukelmanAddedResistance final : public AddedResistanceSource {
 };
 
 // Motion source "panel": the 3-D panel method (panel_motions.hpp) on the same hull and ship.
-// A wave length costs two panel solves (about a second for the KCS), so each lambda/L is
-// computed once and kept.
+// A wave length costs two panel solves (about a second for the KCS; with the Rankine free
+// surface, one larger solve of about 7 s), so each lambda/L is computed once and kept.
 struct PanelSetup {
   std::shared_ptr<const StripSetup> strip;
   PanelOptions options;
+  RankineOptions rankine;  // used when options.free_surface is rankine
   PanelMesh mesh;
 };
 

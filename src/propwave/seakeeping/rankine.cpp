@@ -1,0 +1,316 @@
+#include "propwave/seakeeping/rankine.hpp"
+
+#include <Eigen/Dense>
+#include <Eigen/Sparse>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "propwave/core/constants.hpp"
+#include "propwave/core/error.hpp"
+#include "propwave/core/parallel.hpp"
+
+namespace propwave {
+namespace {
+using cd = std::complex<double>;
+using wave_green::FlatPanel;
+constexpr cd I{0.0, 1.0};
+
+// The waterline half breadth along the hull: the wetted stations make_panel_mesh joins.
+struct Waterline {
+  std::vector<double> x, y;
+};
+Waterline waterline(const StripModel& m) {
+  Waterline w;
+  for (std::size_t i = 0; i < m.sections.size(); ++i) {
+    const SubmergedSection& s = m.sections[i];
+    if (s.area_m2 <= 1e-9 * m.lpp_m * m.lpp_m || s.lobes.empty()) continue;
+    w.x.push_back(m.x[i]);
+    w.y.push_back(std::max(0.0, s.half_beam_wl_m));
+  }
+  if (w.x.size() < 2) throw InputError("rankine", "hull", "fewer than two wetted stations", "a hull with a wetted length");
+  return w;
+}
+
+// The waterline half breadth at x, linear between the stations, 0 outside them.
+double half_breadth(const Waterline& w, double x) {
+  if (x <= w.x.front()) return x < w.x.front() ? 0.0 : w.y.front();
+  if (x >= w.x.back()) return x > w.x.back() ? 0.0 : w.y.back();
+  const auto it = std::upper_bound(w.x.begin(), w.x.end(), x);
+  const std::size_t i = static_cast<std::size_t>(it - w.x.begin());
+  const double t = (x - w.x[i - 1]) / (w.x[i] - w.x[i - 1]);
+  return w.y[i - 1] + t * (w.y[i] - w.y[i - 1]);
+}
+
+// Fornberg's (1988) weights of the derivatives 0..2 at z from the nodes x: c[m][j].
+std::vector<std::array<double, 3>> fornberg(double z, const std::vector<double>& x) {
+  const std::size_t n = x.size();
+  std::vector<std::array<double, 3>> c(n, {0.0, 0.0, 0.0});
+  double c1 = 1.0, c4 = x[0] - z;
+  c[0][0] = 1.0;
+  for (std::size_t i = 1; i < n; ++i) {
+    const std::size_t mn = std::min<std::size_t>(i, 2);
+    double c2 = 1.0;
+    const double c5 = c4;
+    c4 = x[i] - z;
+    for (std::size_t j = 0; j < i; ++j) {
+      const double c3 = x[i] - x[j];
+      c2 *= c3;
+      if (j == i - 1) {
+        for (std::size_t k = mn; k >= 1; --k) c[i][k] = c1 * (double(k) * c[i - 1][k - 1] - c5 * c[i - 1][k]) / c2;
+        c[i][0] = -c1 * c5 * c[i - 1][0] / c2;
+      }
+      for (std::size_t k = mn; k >= 1; --k) c[j][k] = (c4 * c[j][k] - double(k) * c[j][k - 1]) / c3;
+      c[j][0] = c4 * c[j][0] / c3;
+    }
+    c1 = c2;
+  }
+  return c;
+}
+
+FlatPanel mirror(const FlatPanel& p) {
+  std::vector<Eigen::Vector3d> v(p.vertices.rbegin(), p.vertices.rend());
+  for (auto& q : v) q.y() = -q.y();
+  return wave_green::make_flat_panel(v);
+}
+
+// Rankine influence of every panel (and its mirror) at field point x: D = int d(1/r)/dn,
+// S = int 1/r. 'self': the panel x is the centroid of (its own solid angle is 0, PV).
+void rankine_row(const std::vector<FlatPanel>& P, const std::vector<FlatPanel>& M, const Eigen::Vector3d& x,
+                 Eigen::Index self, Eigen::Index row, Eigen::MatrixXd& D, Eigen::MatrixXd& S) {
+  for (Eigen::Index j = 0; j < static_cast<Eigen::Index>(P.size()); ++j) {
+    double d = 0, s = 0;
+    for (int side = 0; side < 2; ++side) {
+      const FlatPanel& p = side == 0 ? P[static_cast<std::size_t>(j)] : M[static_cast<std::size_t>(j)];
+      const Eigen::Vector3d r = x - p.centroid;
+      const double dist = r.norm();
+      if (side == 0 && j == self) {
+        s += wave_green::source_integral(p, x);
+      } else if (dist > 4.0 * p.diameter) {
+        s += p.area / dist;
+        d += p.area * r.dot(p.normal) / (dist * dist * dist);
+      } else {
+        s += wave_green::source_integral(p, x);
+        d += wave_green::solid_angle(p, x);
+      }
+    }
+    D(row, j) = d;
+    S(row, j) = s;
+  }
+}
+
+// Geometric growth q of 'n' widths summing to 1 with the first 'first'; 1 if first >= 1/n.
+double growth(int n, double first) {
+  if (first * n >= 1.0) return 1.0;
+  double lo = 1.0, hi = 2.0;
+  while ((std::pow(hi, n) - 1) / (hi - 1) * first < 1.0) hi *= 2;
+  for (int it = 0; it < 200; ++it) {
+    const double q = 0.5 * (lo + hi);
+    ((std::pow(q, n) - 1) / (q - 1) * first < 1.0 ? lo : hi) = q;
+  }
+  return 0.5 * (lo + hi);
+}
+}  // namespace
+
+FreeSurfaceGrid make_free_surface_grid(const StripModel& m, const RankineOptions& o, bool all_round) {
+  const Waterline wl = waterline(m);
+  const double L = m.lpp_m, dx = o.dx_L * L;
+  if (!(dx > 0) || o.rows < 3 || !(o.side_L * L > 2 * m.beam_m) || o.upstream_L < 0 || !(o.downstream_L > 0))
+    throw InputError("rankine", "free surface", "the grid's settings", "dx_L > 0, rows >= 3, side_L beyond the beam");
+  FreeSurfaceGrid g;
+  g.rows = o.rows;
+  const double xs = wl.x.front(), xb = wl.x.back();
+  const int n_down = std::max(1, static_cast<int>(std::lround(o.downstream_L * L / dx)));
+  const int n_up = static_cast<int>(std::lround(o.upstream_L * L / dx));
+  const int n_hull = std::max(2, static_cast<int>(std::lround((xb - xs) / dx)));
+  for (int i = n_down; i > 0; --i) g.x_bounds.push_back(xs - i * dx);
+  for (int i = 0; i <= n_hull; ++i) g.x_bounds.push_back(xs + (xb - xs) * i / n_hull);
+  for (int i = 1; i <= n_up; ++i) g.x_bounds.push_back(xb + i * dx);
+  g.columns = static_cast<int>(g.x_bounds.size()) - 1;
+  const double Y = o.side_L * L;
+  const double q = growth(o.rows, 0.5 * dx / Y);
+  std::vector<double> s(static_cast<std::size_t>(o.rows) + 1, 0.0);
+  for (int r = 1; r <= o.rows; ++r) s[static_cast<std::size_t>(r)] = q == 1.0 ? double(r) / o.rows : (std::pow(q, r) - 1) / (std::pow(q, o.rows) - 1);
+  const double x_down = g.x_bounds.front(), x_up = g.x_bounds.back();
+  for (int c = 0; c < g.columns; ++c) {
+    const auto cc = static_cast<std::size_t>(c);
+    const double xa = g.x_bounds[cc], xc = g.x_bounds[cc + 1];
+    const bool on_hull = xa >= xs - 1e-12 && xc <= xb + 1e-12;
+    const double ya = on_hull ? half_breadth(wl, xa) : 0.0, yc = on_hull ? half_breadth(wl, xc) : 0.0;
+    for (int r = 0; r < o.rows; ++r) {
+      const double s0 = s[static_cast<std::size_t>(r)], s1 = s[static_cast<std::size_t>(r) + 1];
+      auto yat = [&](double y_in, double t) { return y_in + (Y - y_in) * t; };
+      std::vector<Eigen::Vector3d> corners = {{xa, yat(ya, s0), 0.0}, {xa, yat(ya, s1), 0.0}, {xc, yat(yc, s1), 0.0},
+                                              {xc, yat(yc, s0), 0.0}};
+      FlatPanel p = wave_green::make_flat_panel(corners);
+      if (p.normal.z() > 0) {
+        std::reverse(corners.begin(), corners.end());
+        p = wave_green::make_flat_panel(corners);
+      }
+      g.panels.push_back(p);
+      const double sm = 0.5 * (s0 + s1);
+      g.row_slope.push_back((yat(yc, sm) - yat(ya, sm)) / (xc - xa));
+      // The beach: nu grows as the square of the depth into the zone.
+      const double cx = p.centroid.x(), cy = p.centroid.y();
+      double b = 0;
+      const double side0 = (1.0 - o.beach_fraction) * Y;
+      if (cy > side0) b = std::max(b, std::pow((cy - side0) / (Y - side0), 2));
+      const double down0 = xs - (1.0 - o.beach_fraction) * (xs - x_down);
+      if (cx < down0) b = std::max(b, std::pow((down0 - cx) / (down0 - x_down), 2));
+      if (all_round && o.upstream_L > 0) {
+        const double up0 = xb + (1.0 - o.beach_fraction) * (x_up - xb);
+        if (cx > up0) b = std::max(b, std::pow((cx - up0) / (x_up - up0), 2));
+      }
+      g.beach.push_back(std::min(1.0, b));
+    }
+  }
+  return g;
+}
+
+RankineResult rankine_solve(const StripModel& m, const PanelMesh& hull, const FreeSurfaceGrid& fs,
+                            const RankineOptions& o, double w, double U, double k, const Water& water) {
+  const double g = water.gravity_mps2, rho = water.density_kgpm3;
+  const double tau = U * w / g;
+  if (U > 0 && tau < 0.25)
+    throw InputError("rankine", "tau = U omega_e / g", std::to_string(tau),
+                     "at least 0.25 (below it waves run ahead of the ship, which the upwind radiation condition excludes)");
+  std::vector<FlatPanel> P = hull.panels;
+  const Eigen::Index nh = static_cast<Eigen::Index>(P.size());
+  P.insert(P.end(), fs.panels.begin(), fs.panels.end());
+  const Eigen::Index n = static_cast<Eigen::Index>(P.size()), nf = n - nh;
+  std::vector<FlatPanel> M;
+  M.reserve(P.size());
+  for (const auto& p : P) M.push_back(mirror(p));
+  Eigen::MatrixXd D(n, n), S(n, n);
+  parallel_for(static_cast<std::size_t>(n), [&](std::size_t r) {
+    const auto i = static_cast<Eigen::Index>(r);
+    rankine_row(P, M, P[r].centroid, i, i, D, S);
+  }, 16);
+
+  // The free-surface operator: dphi/dn = (1/g) (i omega + nu - U d/dx)^2 phi, d/dx along the
+  // rows corrected for their slope by d/dy across them.
+  const int R = fs.rows, C = fs.columns;
+  auto idx = [R](int c, int r) { return static_cast<Eigen::Index>(c) * R + r; };
+  std::vector<Eigen::Triplet<double>> tx, txx;
+  for (int c = 0; c < C; ++c)
+    for (int r = 0; r < R; ++r) {
+      const Eigen::Index i = idx(c, r);
+      const double x0 = fs.panels[static_cast<std::size_t>(i)].centroid.x();
+      // Upwind nodes: this panel and those ahead (+x), ghosts of zero potential past the edge.
+      constexpr int nn = 4;
+      std::vector<double> xn(static_cast<std::size_t>(nn));
+      xn[0] = x0;
+      for (int a = 1; a < nn; ++a)
+        xn[static_cast<std::size_t>(a)] = c + a < C ? fs.panels[static_cast<std::size_t>(idx(c + a, r))].centroid.x()
+                          : xn[static_cast<std::size_t>(a) - 1] + (fs.x_bounds[static_cast<std::size_t>(C)] - fs.x_bounds[static_cast<std::size_t>(C) - 1]);
+      const auto wx = fornberg(x0, xn);
+      for (int a = 0; a < nn; ++a)
+        if (c + a < C) {
+          tx.emplace_back(i, idx(c + a, r), wx[static_cast<std::size_t>(a)][1]);
+          txx.emplace_back(i, idx(c + a, r), wx[static_cast<std::size_t>(a)][2]);
+        }
+      // Slope correction: - (dy/dx)_row d/dy.
+      const double sl = fs.row_slope[static_cast<std::size_t>(i)];
+      if (sl != 0.0) {
+        const int r0 = std::clamp(r - 1, 0, R - 3);
+        std::vector<double> yn(3);
+        for (int a = 0; a < 3; ++a) yn[static_cast<std::size_t>(a)] = fs.panels[static_cast<std::size_t>(idx(c, r0 + a))].centroid.y();
+        const auto wy = fornberg(fs.panels[static_cast<std::size_t>(i)].centroid.y(), yn);
+        for (int a = 0; a < 3; ++a) tx.emplace_back(i, idx(c, r0 + a), -sl * wy[static_cast<std::size_t>(a)][1]);
+      }
+    }
+  Eigen::SparseMatrix<double> Dx(nf, nf);
+  Dx.setFromTriplets(tx.begin(), tx.end());
+  Eigen::SparseMatrix<double> Dxx(nf, nf);
+  Dxx.setFromTriplets(txx.begin(), txx.end());
+  Eigen::VectorXcd lam(nf);
+  for (Eigen::Index i = 0; i < nf; ++i) lam(i) = I * w + o.beach_strength * w * fs.beach[static_cast<std::size_t>(i)];
+  // L = (1/g) [diag(lam^2) - 2 U diag(lam) Dx + U^2 Dxx], sparse (the nodes of one stencil).
+  Eigen::SparseMatrix<cd> Lf(nf, nf);
+  {
+    std::vector<Eigen::Triplet<cd>> t;
+    for (int col = 0; col < Dx.outerSize(); ++col)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(Dx, col); it; ++it)
+        t.emplace_back(it.row(), it.col(), -2.0 * U / g * lam(it.row()) * it.value());
+    for (int col = 0; col < Dxx.outerSize(); ++col)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(Dxx, col); it; ++it)
+        t.emplace_back(it.row(), it.col(), cd(U * U / g * it.value()));
+    for (Eigen::Index i = 0; i < nf; ++i) t.emplace_back(i, i, lam(i) * lam(i) / g);
+    Lf.setFromTriplets(t.begin(), t.end());
+  }
+  Eigen::MatrixXcd A = (-D).cast<cd>();
+  A.diagonal().array() += two_pi;
+  A.rightCols(nf) += S.rightCols(nf).cast<cd>() * Lf;
+
+  // Right-hand sides on the hull: unit heave and pitch velocity, and the diffraction.
+  Eigen::MatrixXd nj(nh, 2);
+  for (Eigen::Index i = 0; i < nh; ++i) {
+    const auto& p = P[static_cast<std::size_t>(i)];
+    nj(i, 0) = p.normal.z();
+    nj(i, 1) = (p.centroid.z() - m.zg_m) * p.normal.x() - p.centroid.x() * p.normal.z();
+  }
+  const bool diffraction = k > 0;
+  Eigen::MatrixXcd qh(nh, diffraction ? 3 : 2);
+  qh.leftCols(2) = nj.cast<cd>();
+  const double w0 = std::sqrt(g * k);
+  Eigen::VectorXcd fk(nh);
+  for (Eigen::Index i = 0; i < nh; ++i) {
+    const auto& p = P[static_cast<std::size_t>(i)];
+    const cd e = std::exp(k * p.centroid.z() + I * k * p.centroid.x());
+    fk(i) = e;
+    if (diffraction) qh(i, 2) = -w0 * e * (p.normal.z() + I * p.normal.x());
+  }
+  const Eigen::MatrixXcd rhs = -S.leftCols(nh).cast<cd>() * qh;
+  const Eigen::MatrixXcd sol = A.partialPivLu().solve(rhs);
+  if (!sol.allFinite()) throw NumericalError("rankine: non-finite potentials at omega_e = " + std::to_string(w));
+
+  // Per unit displacement: phi_3 = i omega psi_3, phi_5 = i omega psi_5 + U psi_3 (m_5 = n_3).
+  const Eigen::VectorXcd phi3 = I * w * sol.col(0).head(nh);
+  const Eigen::VectorXcd phi5 = I * w * sol.col(1).head(nh) + U * sol.col(0).head(nh);
+  RankineResult res;
+  auto force = [&](const Eigen::VectorXcd& phi, int j) {
+    cd f = 0;
+    for (Eigen::Index i = 0; i < nh; ++i) {
+      const double a2 = 2.0 * P[static_cast<std::size_t>(i)].area;
+      const double mj = j == 1 ? nj(i, 0) : 0.0;
+      f += rho * (I * w * nj(i, j) - U * mj) * phi(i) * a2;
+    }
+    return f;
+  };
+  for (int j = 0; j < 2; ++j)
+    for (int kk = 0; kk < 2; ++kk) {
+      const cd F = force(kk == 0 ? phi3 : phi5, j);  // = omega^2 A - i omega B
+      res.coefficients.added_mass(j, kk) = F.real() / (w * w);
+      res.coefficients.damping(j, kk) = -F.imag() / w;
+    }
+  res.excitation.setZero();
+  if (diffraction) {
+    const Eigen::VectorXcd phi7 = sol.col(2).head(nh);
+    for (int j = 0; j < 2; ++j) {
+      cd fkj = 0;
+      for (Eigen::Index i = 0; i < nh; ++i) fkj += I * rho * g * fk(i) * nj(i, j) * 2.0 * P[static_cast<std::size_t>(i)].area;
+      res.excitation(j) = fkj + force(phi7, j);
+    }
+  }
+  return res;
+}
+
+HeadSeaResponse head_sea_response_rankine(const StripModel& m, const PanelMesh& hull, const RankineOptions& o,
+                                          double lol, double U, const Water& water) {
+  const double g = water.gravity_mps2;
+  HeadSeaResponse r = head_wave_response(lol, m.lpp_m, U, g, "rankine", panel_max_frequency(hull, g),
+                                         "the highest this mesh resolves");
+  const FreeSurfaceGrid fs = make_free_surface_grid(m, o, U == 0.0);
+  const RankineResult s = rankine_solve(m, hull, fs, o, r.omega_e, U, r.wave_number, water);
+  const Eigen::Vector2cd eta = solve_heave_pitch(m, water, 0.0, r.omega_e, s.coefficients.added_mass,
+                                                 s.coefficients.damping, s.excitation);
+  r.heave = eta(0);
+  r.pitch = eta(1);
+  if (!std::isfinite(std::abs(r.heave)) || !std::isfinite(std::abs(r.pitch)))
+    throw NumericalError("rankine: non-finite motions at lambda/L = " + std::to_string(lol));
+  r.rao = head_sea_rao(lol, r.heave, r.pitch, r.wave_number);
+  r.sigma_aw = std::numeric_limits<double>::quiet_NaN();
+  return r;
+}
+
+}  // namespace propwave

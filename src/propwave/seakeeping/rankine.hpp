@@ -1,0 +1,73 @@
+#pragma once
+// Heave and pitch in regular head waves at forward speed by a Rankine panel method: the hull's
+// wetted surface and the calm free surface around it in flat panels, the Rankine source 1/r
+// as the Green function, and the forward-speed free-surface condition of the uniform stream
+// (the Neumann-Kelvin linearisation) imposed on the free-surface panels by upwind finite
+// differences, which also supply the radiation condition (Nakos & Sclavounos 1990, "Ship
+// motions by a three-dimensional Rankine panel method", 18th Symp. Naval Hydrodynamics).
+// Unlike the encounter-frequency methods (panel_motions.hpp, strip_theory.hpp), the steady
+// stream enters the free-surface and body conditions, so no speed terms are added afterwards.
+//
+// In the frame moving with the ship (x forward, z up, the stream -U x), Re{phi e^{i omega t}},
+// omega the encounter frequency:
+//   free surface z = 0:  (i omega - U d/dx)^2 phi + g phi_z = 0,
+//   hull (n out of the hull):  d phi_k/dn = i omega n_k + U m_k per unit displacement of mode k,
+//     m_3 = 0, m_5 = n_3 (pitch bow down; the uniform stream's m-terms, Ogilvie & Tuck 1969),
+//   diffraction: d phi_7/dn = -d phi_0/dn,
+//   pressure p = -rho (i omega - U d/dx) phi, and on the hull, by Tuck's theorem (waterline
+//   integral dropped, as in STF 1970), F_j = rho int (i omega n_j - U m_j) phi dS.
+// Boundary integral equation (Green's second identity, potential form, n into the fluid on
+// every boundary, -z on the free surface, G = 1/r and its mirror y -> -y):
+//   2 pi phi(x) - int phi dG/dn dS = - int dphi/dn G dS,
+// with dphi/dn = -phi_z = (1/g) (i omega - U d/dx)^2 phi on the free surface. Upwind means
+// from ahead (+x): d/dx and d2/dx2 along each row of panels from the cubic through the panel
+// and the three ahead of it (Fornberg 1988 weights; d/dx corrected by -(dy/dx) d/dy where the
+// rows follow the waterline); the disturbance is taken as zero beyond the domain's upstream
+// edge. (The three-point formula, with d2/dx2 as d/dx twice, did not converge with the panel
+// length: docs/validation.md.) This radiation condition holds for tau = U omega / g > 1/4, where
+// no wave runs ahead of the ship; below it the method refuses. A damping zone (a beach,
+// i omega -> i omega + nu(x, y)) in the outer part of the side and downstream extents
+// absorbs the waves leaving the domain; at zero speed the beach runs round the whole edge and
+// alone makes the waves outgoing (the zero-speed check against panel_motions.hpp).
+#include <Eigen/Core>
+#include <vector>
+
+#include "propwave/seakeeping/panel_motions.hpp"
+
+namespace propwave {
+
+struct RankineOptions {
+  double upstream_L = 0.5;     // free surface ahead of the bow, in Lpp
+  double downstream_L = 1.0;   // behind the stern
+  double side_L = 1.0;         // from the centre plane out
+  double dx_L = 0.025;         // free-surface panel length ahead of and behind the hull, in Lpp
+  int rows = 20;               // panels across, from the waterline out (geometric growth)
+  double beach_fraction = 0.3; // the outer fraction of the side and downstream extents that damps
+  double beach_strength = 0.5; // the beach's largest nu, in omega_e
+};
+
+// The free surface outside the waterline (y >= 0): columns between x boundaries (the hull's
+// stations along it, dx_L ahead and behind), 'rows' panels across each column.
+struct FreeSurfaceGrid {
+  std::vector<wave_green::FlatPanel> panels;  // column-major: panel (c, r) at c * rows + r
+  std::vector<double> x_bounds;                // columns' x boundaries, increasing
+  int columns = 0, rows = 0;
+  std::vector<double> row_slope;               // d y / d x of the panel's mid-row line
+  std::vector<double> beach;                   // nu / nu_max per panel, 0 to 1
+};
+FreeSurfaceGrid make_free_surface_grid(const StripModel& model, const RankineOptions& options, bool beach_all_round);
+
+struct RankineResult {
+  RadiationCoefficients coefficients;  // with the forward speed in them, about the CG
+  Eigen::Vector2cd excitation;         // heave, pitch per unit wave amplitude
+};
+// The forward-speed radiation (heave, pitch) and diffraction problems at one encounter
+// frequency. 'incident_wave_number' k > 0 adds the head wave's diffraction problem.
+RankineResult rankine_solve(const StripModel& model, const PanelMesh& hull, const FreeSurfaceGrid& fs,
+                            const RankineOptions& options, double omega_e, double speed_mps, double incident_wave_number,
+                            const Water& water);
+
+HeadSeaResponse head_sea_response_rankine(const StripModel& model, const PanelMesh& hull, const RankineOptions& options,
+                                          double lambda_over_L, double speed_mps, const Water& water);
+
+}  // namespace propwave
