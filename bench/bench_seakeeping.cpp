@@ -4,6 +4,7 @@
 
 #include "propwave/io/hull_io.hpp"
 #include "propwave/seakeeping/panel_motions.hpp"
+#include "propwave/seakeeping/rankine.hpp"
 #include "propwave/seakeeping/strip_theory.hpp"
 
 using namespace propwave;
@@ -39,3 +40,14 @@ static void BM_PanelMethodKcsOneWaveLength(benchmark::State& st) {
   for (auto _ : st) benchmark::DoNotOptimize(head_sea_response_panel(m, mesh, PanelOptions{}, 1.15, 2.196, w));
 }
 BENCHMARK(BM_PanelMethodKcsOneWaveLength)->Unit(benchmark::kSecond)->Iterations(2);
+
+// The forward-speed Rankine panel method: one wave length of the KCS (the same hull panels
+// without the lid, 2000 free-surface panels, one complex LU of about 2700 unknowns).
+//   ./build/release/bench/propwave_bench --benchmark_filter=Rankine
+static void BM_RankinePanelKcsOneWaveLength(benchmark::State& st) {
+  const StripModel m = kcs_model();
+  const PanelMesh mesh = make_panel_mesh(m, 12, false);
+  const Water w = fresh_water(15.0);
+  for (auto _ : st) benchmark::DoNotOptimize(head_sea_response_rankine(m, mesh, RankineOptions{}, 1.15, 2.196, w));
+}
+BENCHMARK(BM_RankinePanelKcsOneWaveLength)->Unit(benchmark::kSecond)->Iterations(1);
