@@ -97,12 +97,6 @@ void add_cap(PanelMesh& mesh, double x, const std::vector<Eigen::Vector2d>& pts,
   }
 }
 
-FlatPanel mirrored(const FlatPanel& p) {
-  std::vector<Eigen::Vector3d> v(p.vertices.rbegin(), p.vertices.rend());
-  for (auto& q : v) q.y() = -q.y();
-  return wave_green::make_flat_panel(v);
-}
-
 void finish(PanelMesh& mesh) {
   mesh.wetted_area_m2 = 0;
   mesh.volume_m3 = 0;
@@ -237,7 +231,7 @@ Eigen::MatrixXcd panel_potentials(const PanelMesh& mesh, double K, const Eigen::
   if (q.rows() != n) throw NumericalError("panel_potentials: one normal velocity per panel");
   std::vector<FlatPanel> M;
   M.reserve(P.size());
-  for (const auto& p : P) M.push_back(mirrored(p));
+  for (const auto& p : P) M.push_back(wave_green::mirrored(p));
   // The irregular frequencies exist only at a finite, non-zero K; the limits need no lid.
   const bool lid = !mesh.lid_points.empty() && std::isfinite(K) && K > 0;
   const Eigen::Index m = lid ? static_cast<Eigen::Index>(mesh.lid_points.size()) : 0;

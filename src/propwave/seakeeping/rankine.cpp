@@ -68,12 +68,6 @@ std::vector<std::array<double, 3>> fornberg(double z, const std::vector<double>&
   return c;
 }
 
-FlatPanel mirror(const FlatPanel& p) {
-  std::vector<Eigen::Vector3d> v(p.vertices.rbegin(), p.vertices.rend());
-  for (auto& q : v) q.y() = -q.y();
-  return wave_green::make_flat_panel(v);
-}
-
 // Rankine influence of every panel (and its mirror) at field point x: D = int d(1/r)/dn,
 // S = int 1/r. 'self': the panel x is the centroid of (its own solid angle is 0, PV).
 void rankine_row(const std::vector<FlatPanel>& P, const std::vector<FlatPanel>& M, const Eigen::Vector3d& x,
@@ -180,7 +174,7 @@ RankineResult rankine_solve(const StripModel& m, const PanelMesh& hull, const Fr
   const Eigen::Index n = static_cast<Eigen::Index>(P.size()), nf = n - nh;
   std::vector<FlatPanel> M;
   M.reserve(P.size());
-  for (const auto& p : P) M.push_back(mirror(p));
+  for (const auto& p : P) M.push_back(wave_green::mirrored(p));
   Eigen::MatrixXd D(n, n), S(n, n);
   parallel_for(static_cast<std::size_t>(n), [&](std::size_t r) {
     const auto i = static_cast<Eigen::Index>(r);

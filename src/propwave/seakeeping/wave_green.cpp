@@ -167,6 +167,12 @@ FlatPanel make_flat_panel(const std::vector<Eigen::Vector3d>& corners) {
   return p;
 }
 
+FlatPanel mirrored(const FlatPanel& p) {
+  std::vector<Eigen::Vector3d> v(p.vertices.rbegin(), p.vertices.rend());
+  for (auto& q : v) q.y() = -q.y();
+  return make_flat_panel(v);
+}
+
 double solid_angle(const FlatPanel& p, const Eigen::Vector3d& x) {
   // Fan of triangles from the first vertex; van Oosterom & Strackee's formula, whose sign is
   // positive when the triangle turns clockwise seen from x, i.e. x on the side opposite its

@@ -58,6 +58,9 @@ struct FlatPanel {
 // A panel from 3 or 4 corners (repeated corners dropped), projected onto its mean plane; the
 // normal from the diagonals (or the triangle), oriented by the corner order.
 FlatPanel make_flat_panel(const std::vector<Eigen::Vector3d>& corners);
+// The panel's mirror image in the centre plane (y -> -y), its corners reversed so that the
+// normal is mirrored too.
+FlatPanel mirrored(const FlatPanel& p);
 double solid_angle(const FlatPanel& p, const Eigen::Vector3d& x);
 double source_integral(const FlatPanel& p, const Eigen::Vector3d& x);
 
