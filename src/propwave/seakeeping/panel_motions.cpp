@@ -253,7 +253,6 @@ Eigen::MatrixXcd panel_potentials(const PanelMesh& mesh, double K, const Eigen::
   return lhs.householderQr().solve(rhs);
 }
 
-namespace {
 // Heave and pitch normals per panel: n_3 = n_z, n_5 = (z - zg) n_x - x n_z (pitch bow down
 // about the point at height zg above the origin).
 Eigen::MatrixXd mode_normals(const PanelMesh& mesh, double zg) {
@@ -266,6 +265,7 @@ Eigen::MatrixXd mode_normals(const PanelMesh& mesh, double zg) {
   return nj;
 }
 
+namespace {
 // A_jk - i B_jk / omega = -rho int phi_k n_j dS over both halves, from the potentials of the
 // first two columns of phi (heave, pitch).
 RadiationCoefficients radiation_coefficients(const PanelMesh& mesh, const Eigen::MatrixXcd& phi,

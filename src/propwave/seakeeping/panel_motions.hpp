@@ -64,6 +64,10 @@ PanelMesh make_panel_mesh(const StripModel& model, int girth_panels, bool lid = 
 // A mesh from panels given directly (tests: a hemisphere); only the half with y >= 0.
 PanelMesh make_panel_mesh(std::vector<wave_green::FlatPanel> half, std::vector<Eigen::Vector3d> lid_points = {});
 
+// Heave and pitch normals per panel (columns 0, 1): n_3 = n_z, n_5 = (z - zg) n_x - x n_z (pitch
+// bow down about the point at height zg above the origin).
+Eigen::MatrixXd mode_normals(const PanelMesh& mesh, double zg);
+
 // Zero-speed potentials on the half mesh for several normal-velocity distributions at once
 // (columns of 'normal_velocity', one value per panel), at wave number K = omega^2 / g.
 // K = infinity: the high-frequency limit (phi = 0 on the free surface); K = 0: the

@@ -237,12 +237,7 @@ RankineResult rankine_solve(const StripModel& m, const PanelMesh& hull, const Fr
   A.rightCols(nf) += S.rightCols(nf).cast<cd>() * Lf;
 
   // Right-hand sides on the hull: unit heave and pitch velocity, and the diffraction.
-  Eigen::MatrixXd nj(nh, 2);
-  for (Eigen::Index i = 0; i < nh; ++i) {
-    const auto& p = P[static_cast<std::size_t>(i)];
-    nj(i, 0) = p.normal.z();
-    nj(i, 1) = (p.centroid.z() - m.zg_m) * p.normal.x() - p.centroid.x() * p.normal.z();
-  }
+  const Eigen::MatrixXd nj = mode_normals(hull, m.zg_m);
   const bool diffraction = k > 0;
   Eigen::MatrixXcd qh(nh, diffraction ? 3 : 2);
   qh.leftCols(2) = nj.cast<cd>();
