@@ -1,4 +1,5 @@
 // propwave hydrostatics HULL --draft T: volume, centres, waterplane, metacentres, coefficients.
+#include <cmath>
 #include <iostream>
 #include <memory>
 
@@ -35,11 +36,13 @@ Action add_hydrostatics(CLI::App& app) {
   add_format_option(*cmd, o->format);
   return [o] {
     const auto format = io::parse_output_format(o->format);
-    if (!(o->scale > 0)) throw InputError("command line", "--scale", std::to_string(o->scale), "a positive factor");
+    if (!(o->scale > 0) || !std::isfinite(o->scale)) throw InputError("command line", "--scale", std::to_string(o->scale), "a positive factor");
     const double lpp = o->lpp;
     const std::filesystem::path path = o->file;
-    if (!(lpp > 0))
+    if (lpp == 0)
       throw InputError("command line", "--lpp", "missing", "the hull's Lpp in the file's units (the hull files do not carry it)");
+    if (!(lpp > 0) || !std::isfinite(lpp))
+      throw InputError("command line", "--lpp", std::to_string(lpp), "a positive, finite Lpp in the file's units");
     o->mesh.lpp = lpp;
     const Hull hull = scaled(io::read_hull(path, lpp, o->mesh), o->scale);
     const Hydrostatics h = hydrostatics(hull, o->draft, o->trim);

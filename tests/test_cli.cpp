@@ -197,6 +197,34 @@ TEST(CliBadInput, BadLambdaRange) {
   expect_exit_2("rao '" + paper_case().string() + "' --lambda-over-L 2.0:1.0:0.1", {"--lambda-over-L", "STOP >= START"}, d);
 }
 
+// Non-finite numbers on the command line are bad input (exit 2), not a numerical failure (3).
+TEST(CliBadInput, NonFiniteCommandLineNumbers) {
+  TempDir d;
+  expect_exit_2("openwater '" + (source_dir() / "examples/propellers/b5_80.toml").string() + "' --J inf",
+                {"--J", "inf", "finite"}, d);
+  expect_exit_2("verify 1 2 nan --ratio 2", {"S1 S2 S3", "nan", "finite"}, d);
+  expect_exit_2("verify 1 2 3 --ratio inf", {"ratio", "inf", "finite"}, d);
+  expect_exit_2("hydrostatics '" + (shared_dir() / "data/kcs/kcs.fix").string() + "' --lpp inf --draft 10.8",
+                {"--lpp", "inf", "finite"}, d);
+}
+
+// A waterline above the hull's offsets would make closed sections and a zero waterplane (NaN
+// LCF); it is refused, naming the station.
+TEST(CliBadInput, DraftAboveTheTopOfTheHull) {
+  TempDir d;
+  expect_exit_2("hydrostatics '" + (shared_dir() / "data/kcs/kcs.fix").string() + "' --lpp 230 --draft 100",
+                {"kcs.fix", "draft", "100", "above its highest offset"}, d);
+  expect_exit_2("rao '" + (example_dir() / "strip_theory.toml").string() + "' --lambda-over-L 1.15 --set ship.draft_m=5",
+                {"kcs_stations_model.csv", "draft", "above its highest offset"}, d);
+}
+
+TEST(CliBadInput, RadiusOfGyrationAndLcgOutsideTheShip) {
+  TempDir d;
+  const std::string c = "rao '" + (example_dir() / "strip_theory.toml").string() + "' --lambda-over-L 1.15 --set ";
+  expect_exit_2(c + "ship.kyy_over_L=5", {"strip_theory.toml", "ship.kyy_over_L", "5", "<= 0.5"}, d);
+  expect_exit_2(c + "ship.lcg_from_midship_m=100", {"ship.lcg_from_midship_m", "100", "lpp_m/2"}, d);
+}
+
 TEST(Cli, GeometryWritesAWatertightStl) {
   TempDir d;
   const auto stl = d / "dtmb.stl";

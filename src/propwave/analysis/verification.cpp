@@ -19,8 +19,11 @@ std::string to_string(Convergence c) {
 }
 
 VerificationResult stern_verification(double S1, double S2, double S3, double r, double P_est) {
-  if (!(r > 1.0)) throw InputError("verification", "refinement ratio r", std::to_string(r), "r > 1");
-  if (!(P_est > 0.0))
+  if (!(r > 1.0) || !std::isfinite(r)) throw InputError("verification", "refinement ratio r", std::to_string(r), "a finite r > 1");
+  if (!std::isfinite(S1) || !std::isfinite(S2) || !std::isfinite(S3))
+    throw InputError("verification", "solutions S1 S2 S3",
+                     std::to_string(S1) + " " + std::to_string(S2) + " " + std::to_string(S3), "three finite numbers");
+  if (!(P_est > 0.0) || !std::isfinite(P_est))
     throw InputError("verification", "P_est", std::to_string(P_est), "a positive order");
   VerificationResult v;
   v.eps21 = S2 - S1;

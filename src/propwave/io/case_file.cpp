@@ -1,6 +1,7 @@
 #include "propwave/io/case_file.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "propwave/core/constants.hpp"
 #include "propwave/core/error.hpp"
@@ -16,6 +17,7 @@ namespace propwave::io {
 namespace {
 
 Ship read_ship(TomlSection s, double g) {
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   Ship ship;
   ship.name = s.string_or("name", "ship", "a name");
   ship.lpp_m = s.positive("lpp_m", "the length between perpendiculars in m (> 0)");
@@ -25,14 +27,17 @@ Ship read_ship(TomlSection s, double g) {
   ship.scale = s.number_in("scale", 1.0, 1.0, 1000.0, "the model scale ratio (full/model, >= 1)");
   const bool has_k = s.has("kyy_over_L"), has_km = s.has("kyy_m");
   if (has_k == has_km) s.fail_missing("kyy_over_L", "exactly one of kyy_over_L or kyy_m");
-  ship.kyy_m = has_k ? s.positive("kyy_over_L", "kyy/L (> 0)") * ship.lpp_m
-                     : s.positive("kyy_m", "the pitch radius of gyration in m (> 0)");
+  // kyy <= L/2: all the mass at the two perpendiculars.
+  ship.kyy_m = has_k ? s.number_in("kyy_over_L", nan, 1e-6, 0.5, "kyy/L, 0 < kyy/L <= 0.5") * ship.lpp_m
+                     : s.number_in("kyy_m", nan, 1e-6 * ship.lpp_m, 0.5 * ship.lpp_m,
+                                   "the pitch radius of gyration in m, 0 < kyy <= lpp_m/2");
   const bool has_v = s.has("speed_mps"), has_fr = s.has("froude");
   if (has_v == has_fr) s.fail_missing("speed_mps", "exactly one of speed_mps or froude");
   ship.speed_mps = has_v ? s.positive("speed_mps", "the ship speed in m/s (> 0)")
                          : s.positive("froude", "the Froude number Vs/sqrt(g L) (> 0)") *
                                std::sqrt(g * ship.lpp_m);
-  ship.lcg_from_midship_m = s.number_or("lcg_from_midship_m", 0.0, "LCG in m, + forward of midship");
+  ship.lcg_from_midship_m = s.number_in("lcg_from_midship_m", 0.0, -0.5 * ship.lpp_m, 0.5 * ship.lpp_m,
+                                        "LCG in m, + forward of midship, between the perpendiculars (-lpp_m/2 <= LCG <= lpp_m/2)");
   ship.vcg_m = s.number_or("vcg_m", 0.0, "the CG height above the calm waterline in m");
   ship.trim_m = s.number_or("trim_m", 0.0, "the trim T_aft - T_fwd in m");
   s.finish();

@@ -16,8 +16,8 @@ namespace {
 double parse_number(const std::string& s, const std::string& text, const std::string& option) {
   double v = 0;
   auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || p != s.data() + s.size() || !(v > 0))
-    throw InputError("command line", option, "\"" + text + "\"", "START:STOP:STEP or a comma list of positive numbers");
+  if (ec != std::errc() || p != s.data() + s.size() || !(v > 0) || !std::isfinite(v))
+    throw InputError("command line", option, "\"" + text + "\"", "START:STOP:STEP or a comma list of finite, positive numbers");
   return v;
 }
 }  // namespace

@@ -22,6 +22,23 @@ double draft_at(const Hull& hull, double x, double draft_mid, double trim) {
   return draft_mid + trim * (0.5 - x / hull.lpp_m);
 }
 
+void check_waterline_below_hull_top(const Hull& hull, double T, double trim) {
+  for (const auto& st : hull.stations) {
+    if (st.points.empty()) continue;
+    double top = st.points.front().y(), bottom = top;
+    for (const auto& p : st.points) {
+      top = std::max(top, p.y());
+      bottom = std::min(bottom, p.y());
+    }
+    const double zwl = draft_at(hull, st.x_m, T, trim);
+    if (zwl > top + 1e-9 * std::max(1.0, hull.lpp_m) && top > bottom)
+      throw InputError(hull.source, "draft", std::to_string(T) + (trim != 0.0 ? " (trim " + std::to_string(trim) + ")" : ""),
+                       "a waterline below the top of the hull: at the station x = " + std::to_string(st.x_m) +
+                           " the waterline z = " + std::to_string(zwl) + " is above its highest offset, z = " +
+                           std::to_string(top));
+  }
+}
+
 SubmergedSection submerged_section(const HullStation& st, double zwl) {
   SubmergedSection s;
   s.x_m = st.x_m;
@@ -90,6 +107,8 @@ SubmergedSection submerged_section(const HullStation& st, double zwl) {
 Hydrostatics hydrostatics(const Hull& hull, double T, double trim) {
   if (hull.stations.size() < 2) throw InputError(hull.source, "stations", std::to_string(hull.stations.size()), "at least two stations");
   if (!(T > 0)) throw InputError(hull.source, "draft", std::to_string(T), "a positive draft");
+  if (!std::isfinite(trim)) throw InputError(hull.source, "trim", std::to_string(trim), "a finite trim");
+  check_waterline_below_hull_top(hull, T, trim);
   const std::size_t n = hull.stations.size();
   std::vector<double> x(n), A(n), Az(n), y(n), y3(n);
   for (std::size_t i = 0; i < n; ++i) {

@@ -47,6 +47,12 @@ SubmergedSection submerged_section(const HullStation& st, double waterline_z_abo
 // Draft at x for a mean draft at midship and trim = T_aft - T_fwd (positive by the stern).
 double draft_at(const Hull& hull, double x_m, double draft_mid_m, double trim_m);
 
+// InputError (naming the hull file, the draft and the station) if the waterline at draft and
+// trim lies above the highest offset of a station that carries area below it: the hull
+// description ends below the water there, so its sections would be closed, not cut by the
+// waterline. Called by hydrostatics() and make_strip_model().
+void check_waterline_below_hull_top(const Hull& hull, double draft_mid_m, double trim_m);
+
 struct Hydrostatics {
   double draft_m = 0, trim_m = 0;
   double volume_m3 = 0;

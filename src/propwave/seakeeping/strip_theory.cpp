@@ -127,6 +127,7 @@ MotionRao head_sea_rao(double lol, cd heave, cd pitch, double k) {
 StripModel make_strip_model(const Hull& hull, const StripShip& ship) {
   if (!(ship.draft_m > 0) || !(ship.lpp_m > 0) || !(ship.kyy_m > 0))
     throw InputError("strip theory", "lpp, draft, kyy", "", "positive values");
+  check_waterline_below_hull_top(hull, ship.draft_m, ship.trim_m);
   StripModel m;
   m.lpp_m = ship.lpp_m;
   m.kyy_m = ship.kyy_m;
