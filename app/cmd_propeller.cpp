@@ -137,6 +137,9 @@ Action add_openwater(CLI::App& app) {
     for (double J : io::parse_number_list(o->J, "--J")) {
       if (!time) {
         const vlm::SteadyResult r = solver.steady(J * n * D, n, water);
+        if (!r.converged)
+          std::cerr << "propwave: note: J " << J << ": the wake alignment had not settled after " << r.iterations
+                    << " iterations (setting steady_iterations; the forces of the last are printed)\n";
         t.add({J, r.KT, r.KQ, 10 * r.KQ, r.eta0, r.KT_viscous, 10 * r.KQ_viscous});
         add_circulation(J, r.strip_circulation);
       } else {

@@ -306,6 +306,30 @@ TEST(Vlm, ConvergesWithPanels) {
   EXPECT_LT(diff_fine / prev, 0.02);
 }
 
+// The steady mode's wake alignment runs until the forces settle: the default stop gives the
+// forces of a long fixed run (40 iterations) within 3e-4, where the former fixed six
+// iterations were 0.9 % high in K_T on the heavily loaded B5-80 (J 0.3; docs/validation.md).
+TEST(Vlm, SteadyWakeAlignmentIteratesUntilTheForcesSettle) {
+  const PropellerModel m = model_of(propellers() / "b5_80.toml");
+  const double n = 12, VA = 0.3 * n * m.diameter_m;
+  Settings fixed = lattice(10, 6), six = lattice(10, 6);
+  fixed.set("steady_iterations", 40LL);
+  fixed.set("steady_tolerance", 0.0);
+  six.set("steady_iterations", 6LL);
+  six.set("steady_tolerance", 0.0);
+  const auto ref = VlmSolver(fixed, m).steady(VA, n, fresh_water(15));
+  const auto r = VlmSolver(lattice(10, 6), m).steady(VA, n, fresh_water(15));
+  const auto r6 = VlmSolver(six, m).steady(VA, n, fresh_water(15));
+  EXPECT_EQ(ref.iterations, 40);
+  EXPECT_FALSE(ref.converged);  // tolerance 0: never settles, runs to the limit
+  EXPECT_TRUE(r.converged);
+  EXPECT_GT(r.iterations, 6);
+  EXPECT_LT(r.iterations, 30);
+  EXPECT_NEAR(r.KT / ref.KT, 1.0, 3e-4);
+  EXPECT_NEAR(r.KQ / ref.KQ, 1.0, 3e-4);
+  EXPECT_GT(r6.KT / ref.KT, 1.004);  // what the fixed six iterations left
+}
+
 // The no-motion time-domain run settles to the steady mode's mean, and a symmetric case gives
 // no mean side force.
 TEST(Vlm, TimeDomainWithoutMotionReachesTheSteadyMean) {

@@ -24,7 +24,8 @@ vlm::VlmSettings read_vlm_settings(const Settings& s) {
   v.wake_revolutions = s.get_double_in("wake_revolutions", v.wake_revolutions, 0.5, 50);
   v.near_rows = static_cast<int>(s.get_int_in("near_rows", v.near_rows, 2, 2000));
   v.rows_per_level = static_cast<int>(s.get_int_in("rows_per_level", v.rows_per_level, 2, 2000));
-  v.steady_iterations = static_cast<int>(s.get_int_in("steady_iterations", 6, 1, 50));
+  v.steady_iterations = static_cast<int>(s.get_int_in("steady_iterations", v.steady_iterations, 1, 200));
+  v.steady_tolerance = s.get_double_in("steady_tolerance", v.steady_tolerance, 0.0, 0.1);
   v.far_update_every = static_cast<int>(s.get_int_in("far_update_every", v.far_update_every, 1, 100));
   return v;
 }

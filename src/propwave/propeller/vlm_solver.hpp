@@ -17,7 +17,8 @@
 //   wake_revolutions  wake length kept                                    8
 //   near_rows         single-step wake rows kept                          24
 //   rows_per_level    rows kept at each coarser wake level                32
-//   steady_iterations wake alignment iterations of the steady mode        6
+//   steady_iterations most wake-alignment iterations of the steady mode   40
+//   steady_tolerance  relative change of K_T, K_Q that ends them          1e-4
 //   far_update_every  far-wake velocities recomputed every k steps        4
 // vlm-surrogate adds:
 //   J_min, J_max, J_step       axial advance ratios of the table          0.2, 0.9, 0.1

@@ -33,7 +33,11 @@ struct VlmSettings {
   // docs/models.md, "Leading-edge suction".
   double leading_edge_suction = 0.0;
   double steady_wake_step_deg = 7.5;
-  int steady_iterations = 6;      // wake-alignment iterations in the steady mode
+  // The steady mode's wake alignment is iterated (relaxation one half) until K_T and K_Q change
+  // by less than steady_tolerance (relative) from one iteration to the next, at most
+  // steady_iterations times (docs/validation.md section 6, "Wake-alignment iterations").
+  int steady_iterations = 40;
+  double steady_tolerance = 1e-4;
 };
 
 struct Lattice {

@@ -124,6 +124,7 @@ SteadyResult solve_steady(const Lattice& L, const VlmSettings& s, const Operatin
     }
   Eigen::VectorXd gamma = Eigen::VectorXd::Zero(NM);
   const int iterations = s.wake_alignment == "inflow" ? 1 : std::max(1, s.steady_iterations);
+  res.converged = iterations == 1;
   for (int it = 0; it < iterations; ++it) {
     // Wake: per strip, +leg(j+1) - leg(j) with the strip's trailing-edge circulation, all blades.
     std::vector<Eigen::Vector3d> Vw(static_cast<std::size_t>(NM * L.N), Eigen::Vector3d::Zero());
@@ -218,10 +219,12 @@ SteadyResult solve_steady(const Lattice& L, const VlmSettings& s, const Operatin
     const double T = Z * (loads.force.x() + loads.force_visc.x());
     const double Q = -L.spin_sign * Z * (loads.moment.x() + loads.moment_visc.x());
     const double kt = rho * n * n * std::pow(L.D, 4), kq = kt * L.D;
+    const double KT_before = res.KT, KQ_before = res.KQ;
     res.thrust_N = T;
     res.torque_Nm = Q;
     res.KT = T / kt;
     res.KQ = Q / kq;
+    res.iterations = it + 1;
     res.KT_viscous = Z * loads.force_visc.x() / kt;
     res.KQ_viscous = -L.spin_sign * Z * loads.moment_visc.x() / kq;
     // Wake alignment: the circumferential mean induced velocities of the current circulation
@@ -249,6 +252,13 @@ SteadyResult solve_steady(const Lattice& L, const VlmSettings& s, const Operatin
     // "momentum": every trailing line takes the actuator disc's u_disc = (V_A/2)(sqrt(1 + C_T) - 1).
     const double u_disc = VA > 0 ? std::max(0.0, momentum_u0(T, VA, L.R, rho)) : 0.0;
     if (s.wake_alignment == "momentum") res.u0_mps = u_disc;
+    // Settled: this iteration's forces within the tolerance of the last one's (the wake is then
+    // left as it was for them).
+    if (it > 0 && std::abs(res.KT - KT_before) <= s.steady_tolerance * std::abs(res.KT) &&
+        std::abs(res.KQ - KQ_before) <= s.steady_tolerance * std::abs(res.KQ)) {
+      res.converged = true;
+      break;
+    }
     for (int j = 0; j <= L.N; ++j) {
       const double ua_target = s.wake_alignment == "momentum" ? u_disc : node_value(ua, j);
       u_node[static_cast<std::size_t>(j)] = 0.5 * (u_node[static_cast<std::size_t>(j)] + ua_target);

@@ -22,6 +22,8 @@ struct SteadyResult {
   double thrust_N = 0, torque_Nm = 0;
   double KT_viscous = 0, KQ_viscous = 0;  // the friction-line part (included above)
   double u0_mps = 0;                       // axial induced velocity at the disc used for the wake
+  int iterations = 0;                      // wake-alignment iterations run
+  bool converged = true;                   // K_T and K_Q settled within steady_tolerance
   std::vector<double> gamma;               // key-blade ring strengths, (j, i) order
   std::vector<double> strip_circulation;   // circulation of each strip (trailing-edge ring), m^2/s, > 0 for thrust either rotation sense
 };
