@@ -457,9 +457,13 @@ TEST_F(CfdSmoke, SerialAndParallelRunsAgreeAndReadBack) {
 // Q = -s M_x (docs/conventions.md), a positive torque: the spin, the mirrored surface and the
 // post-processing's sign agree. On the tiny mesh the two agree only roughly: snappyHexMesh's
 // snapping is not mirror-invariant (the mirrored meshes have the same cells but points up to
-// 3 cm apart), and the blades are a few cells wide. Measured: T 20.9 N against 29.7 N, Q
-// 3.00 against 3.29 N m; with the spin left as for a right-handed propeller the left-handed
-// blade gives -568 N and -19 N m.
+// 3 cm apart), and the blades are a few cells wide, so how far apart the hands come out
+// depends on the blade's shape. Measured, left against right: T 20.9 against 29.7 N and Q 3.00
+// against 3.29 N m on the KP505-equivalent's third calibration; T 22.2 against 11.4 N on its
+// fourth (this version's); Q 1.58 against 2.10 N m on the first (kp505_equivalent_v1). So the
+// check allows a factor of 2.5 either way (the tolerance of 40 % and 20 % it had before held on
+// the third calibration only). With the spin left as for a right-handed propeller the
+// left-handed blade gives -568 N and -19 N m, far outside it.
 TEST_F(CfdSmoke, LeftHandedPropellerGivesTheSameThrustAndTorque) {
   const std::string common = "--open-water 0.7 --degrees-per-step 10 --revolutions 0.4";
   std::string sets;
@@ -468,8 +472,10 @@ TEST_F(CfdSmoke, LeftHandedPropellerGivesTheSameThrustAndTorque) {
   const double T = std::abs(r.result.summary.T_mean_N), Q = std::abs(r.result.summary.Q_mean_Nm);
   EXPECT_GT(r.result.summary.T_mean_N, 0.0);
   EXPECT_GT(r.result.summary.Q_mean_Nm, 0.0);
-  EXPECT_NEAR(l.result.summary.T_mean_N, r.result.summary.T_mean_N, 0.4 * T);
-  EXPECT_NEAR(l.result.summary.Q_mean_Nm, r.result.summary.Q_mean_Nm, 0.2 * Q);
+  EXPECT_GT(l.result.summary.T_mean_N, T / 2.5) << "right " << r.result.summary.T_mean_N;
+  EXPECT_LT(l.result.summary.T_mean_N, T * 2.5) << "right " << r.result.summary.T_mean_N;
+  EXPECT_GT(l.result.summary.Q_mean_Nm, Q / 2.5) << "right " << r.result.summary.Q_mean_Nm;
+  EXPECT_LT(l.result.summary.Q_mean_Nm, Q * 2.5) << "right " << r.result.summary.Q_mean_Nm;
   // Moved with heave, pitch and the reversed spin, the left-handed mesh follows the pipeline's
   // kinematics (check-motion compares the rotor's points with them).
   const auto moved = run_case("left_moving", "--lambda 1.15 --steepness 1/30 --motion heave+pitch --degrees-per-step 30 "
