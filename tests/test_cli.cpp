@@ -285,14 +285,16 @@ TEST(Cli, OpenwaterWritesTheCirculationDistribution) {
 }
 
 // The time domain's distribution (the key blade's mean over the last revolution, no crossflow)
-// is the steady one's within the periodic state's agreement (docs/validation.md: 0.1 to 0.3 %
-// in K_T; 3 % allowed per strip on this short, coarse run).
+// is the steady one's within the periodic state's agreement (3 % allowed per strip on this
+// short, coarse run; measured within 0.7 %). The time step is 5 degrees: the newest wake ring
+// spans one step, and at 10 degrees the tip strip came out 4.2 % below the steady mode, whose
+// wake starts with short pieces (docs/validation.md, "The steady wake's pieces").
 TEST(Cli, OpenwaterTimeDomainCirculationMatchesTheSteadyOne) {
   TempDir d;
   const std::string base = "openwater '" + (source_dir() / "examples/propellers/dtmb4119.toml").string() +
                            "' --J 0.7 --setting radial_panels=8 --setting chordwise_panels=4 --format csv";
   ASSERT_EQ(run_cli(base + " --circulation '" + (d / "s.csv").string() + "'", d).rc, 0);
-  const auto rt = run_cli(base + " --solver vlm-time --revolutions 6 --degrees-per-step 10 --circulation '" +
+  const auto rt = run_cli(base + " --solver vlm-time --revolutions 6 --degrees-per-step 5 --circulation '" +
                               (d / "t.csv").string() + "'", d);
   ASSERT_EQ(rt.rc, 0) << rt.err;
   const auto s = propwave::io::read_csv(d / "s.csv").column("G"), t = propwave::io::read_csv(d / "t.csv").column("G");

@@ -155,11 +155,13 @@ TEST(BladeGeometry, LeftHandedIsTheMirrorImage) {
 
 // DTMB 4119 measured open water (../shared/data/propellers/dtmb4119_openwater.csv, Jessup 1989,
 // second-hand) without calibration: KT within 5 %, 10KQ within 8 % at J = 0.5, 0.7, 0.833, 0.9.
-// Lattice 24 x 8 (converged within 1 % of 28 x 10, docs/validation.md); n = 10 rev/s in fresh
-// water at 15 C, Re(0.7R) about 1.2e6.
+// Lattice 32 x 12: within 0.3 % of 40 x 16 in K_T and 10K_Q (docs/validation.md). On 24 x 8
+// 10K_Q at J 0.9 is 0.7 % higher than on 40 x 16 and falls outside the target (+8.3 %), which
+// the fine lattices meet (+7.5 to +7.7 %). n = 10 rev/s in fresh water at 15 C, Re(0.7R)
+// about 1.2e6.
 TEST(VlmValidation, Dtmb4119OpenWaterWithoutCalibration) {
   const PropellerModel m = model_of(propellers() / "dtmb4119.toml");
-  const VlmSolver solver(lattice(24, 8), m);
+  const VlmSolver solver(lattice(32, 12), m);
   const auto meas = io::read_csv(shared_dir() / "data/propellers/dtmb4119_openwater.csv");
   const auto J = meas.column("J"), KT = meas.column("KT"), KQ10 = meas.column("10KQ");
   int checked = 0;
@@ -328,6 +330,24 @@ TEST(Vlm, SteadyWakeAlignmentIteratesUntilTheForcesSettle) {
   EXPECT_NEAR(r.KT / ref.KT, 1.0, 3e-4);
   EXPECT_NEAR(r.KQ / ref.KQ, 1.0, 3e-4);
   EXPECT_GT(r6.KT / ref.KT, 1.004);  // what the fixed six iterations left
+}
+
+// The steady wake's first pieces are short: the default (0.5 degrees of turn at the trailing
+// edge, growing to 7.5) gives K_T within 5e-4 of pieces a quarter that long, where uniform
+// 7.5-degree pieces, whose chords pass inside the helix next to the trailing-edge control
+// points, were about 1 % low (docs/validation.md, "The steady wake's pieces").
+TEST(Vlm, SteadyWakePiecesAreShortAtTheTrailingEdge) {
+  const PropellerModel m = model_of(propellers() / "kp505_equivalent.toml");
+  const double n = 13.38, VA = 0.5 * n * m.diameter_m;
+  Settings fine = lattice(10, 6), uniform = lattice(10, 6);
+  fine.set("steady_wake_first_step_deg", 0.125);
+  uniform.set("steady_wake_first_step_deg", 7.5);
+  const auto r = VlmSolver(lattice(10, 6), m).steady(VA, n, fresh_water(15));
+  const auto f = VlmSolver(fine, m).steady(VA, n, fresh_water(15));
+  const auto u = VlmSolver(uniform, m).steady(VA, n, fresh_water(15));
+  EXPECT_NEAR(r.KT / f.KT, 1.0, 5e-4);
+  EXPECT_NEAR(r.KQ / f.KQ, 1.0, 5e-4);
+  EXPECT_LT(u.KT / f.KT, 0.995);
 }
 
 // The no-motion time-domain run settles to the steady mode's mean, and a symmetric case gives

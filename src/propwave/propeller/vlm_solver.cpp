@@ -26,6 +26,8 @@ vlm::VlmSettings read_vlm_settings(const Settings& s) {
   v.rows_per_level = static_cast<int>(s.get_int_in("rows_per_level", v.rows_per_level, 2, 2000));
   v.steady_iterations = static_cast<int>(s.get_int_in("steady_iterations", v.steady_iterations, 1, 200));
   v.steady_tolerance = s.get_double_in("steady_tolerance", v.steady_tolerance, 0.0, 0.1);
+  v.steady_wake_step_deg = s.get_double_in("steady_wake_step_deg", v.steady_wake_step_deg, 0.1, 30.0);
+  v.steady_wake_first_step_deg = s.get_double_in("steady_wake_first_step_deg", v.steady_wake_first_step_deg, 0.01, 30.0);
   v.far_update_every = static_cast<int>(s.get_int_in("far_update_every", v.far_update_every, 1, 100));
   return v;
 }

@@ -32,7 +32,10 @@ struct VlmSettings {
   // the leading vortex is taken off, leaving the force normal to the camber surface there);
   // docs/models.md, "Leading-edge suction".
   double leading_edge_suction = 0.0;
+  // The steady mode's frozen wake: straight pieces of steady_wake_first_step_deg of turn at the
+  // trailing edge, growing by a tenth a piece up to steady_wake_step_deg.
   double steady_wake_step_deg = 7.5;
+  double steady_wake_first_step_deg = 0.5;
   // The steady mode's wake alignment is iterated (relaxation one half) until K_T and K_Q change
   // by less than steady_tolerance (relative) from one iteration to the next, at most
   // steady_iterations times (docs/validation.md section 6, "Wake-alignment iterations").

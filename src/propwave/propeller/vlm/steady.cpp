@@ -24,15 +24,22 @@ Eigen::Vector3d rotate_x(const Eigen::Vector3d& p, double a) {
   return {p.x(), c * p.y() - s * p.z(), s * p.y() + c * p.z()};
 }
 
-// A trailing line from the trailing-edge node p0 (blade frame) into the frozen wake.
+// A trailing line from the trailing-edge node p0 (blade frame) into the frozen wake. Its
+// straight pieces span steady_wake_first_step_deg of the blade's turn at the trailing edge,
+// growing by wake_step_growth a piece up to steady_wake_step_deg: the chord of a coarse piece
+// just behind the trailing edge, where the last control point sits, passes inside the helix
+// and lowered K_T by 1 % at 7.5 degrees (docs/validation.md section 6, "The steady wake's pieces").
+constexpr double wake_step_growth = 1.1;
 std::vector<Eigen::Vector3d> wake_leg(const Lattice& L, const VlmSettings& s, const Eigen::Vector3d& p0,
                                       double VA, double n, double u0, double ut0) {
-  const double omega = two_pi * n, dpsi = s.steady_wake_step_deg * pi / 180.0, dt = dpsi / omega;
-  const int steps = static_cast<int>(std::ceil(s.wake_revolutions * 360.0 / s.steady_wake_step_deg));
+  const double omega = two_pi * n, psi_end = s.wake_revolutions * two_pi, dpsi_max = s.steady_wake_step_deg * pi / 180.0;
   std::vector<Eigen::Vector3d> pts{p0};
   const double r = std::hypot(p0.y(), p0.z());
-  double x = p0.x(), angle = 0;
-  for (int k = 1; k <= steps; ++k) {
+  double x = p0.x(), angle = 0, psi = 0, dpsi = std::min(dpsi_max, s.steady_wake_first_step_deg * pi / 180.0);
+  while (psi < psi_end - 1e-9 * dpsi_max) {
+    const double dt = dpsi / omega;
+    psi += dpsi;
+    dpsi = std::min(dpsi_max, wake_step_growth * dpsi);
     // Convection over the step with the inflow plus the mean induced velocities: axial u_a and
     // swirl u_t, both growing from their disc values to twice that far behind.
     const bool aligned = s.wake_alignment != "inflow";
