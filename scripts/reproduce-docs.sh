@@ -42,7 +42,7 @@ $B run examples/kcs_kp505/vlm.toml --out $out/vlm --jobs 0 -q --no-figures --for
 bash scripts/vlm-convergence.sh
 ./build/release/bench/propwave_surrogate_study > docs/results/vlm_surrogate_frequency.csv
 $B run examples/kcs_kp505/vlm_surrogate.toml --out $out/vlm_surrogate --jobs 1 -q --no-figures --format csv > docs/results/summary_vlm_surrogate.csv
-$B openwater examples/propellers/dtmb4119.toml --J 0.5,0.7,0.833,0.9 --n 10 --setting radial_panels=24 --format csv > docs/results/vlm_dtmb4119.csv
+$B openwater examples/propellers/dtmb4119.toml --J 0.5,0.7,0.833,0.9 --n 10 --setting radial_panels=32 --setting chordwise_panels=12 --format csv > docs/results/vlm_dtmb4119.csv
 $B openwater examples/propellers/b5_80.toml --J 0.3:0.9:0.1 --n 12 --format csv > docs/results/vlm_b5_80.csv
 $B openwater examples/propellers/kp505_equivalent.toml --J 0.1:0.9:0.1 --n 13.4 --format csv > docs/results/vlm_kp505_equivalent.csv
 python3 tools/plot_vlm_openwater.py ../shared/data docs/results docs/figures/vlm_openwater.png
