@@ -48,7 +48,7 @@ SubmergedSection submerged_section(const HullStation& st, double waterline_z_abo
 double draft_at(const Hull& hull, double x_m, double draft_mid_m, double trim_m);
 
 // InputError (naming the hull file, the draft and the station) if the waterline at draft and
-// trim lies above the highest offset of a station that carries area below it: the hull
+// trim lies above the highest offset of a station (one of some height, not a point): the hull
 // description ends below the water there, so its sections would be closed, not cut by the
 // waterline. Called by hydrostatics() and make_strip_model().
 void check_waterline_below_hull_top(const Hull& hull, double draft_mid_m, double trim_m);

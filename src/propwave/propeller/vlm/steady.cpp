@@ -131,7 +131,7 @@ SteadyResult solve_steady(const Lattice& L, const VlmSettings& s, const Operatin
     }
   Eigen::VectorXd gamma = Eigen::VectorXd::Zero(NM);
   const int iterations = s.wake_alignment == "inflow" ? 1 : std::max(1, s.steady_iterations);
-  res.converged = iterations == 1;
+  res.converged = s.wake_alignment == "inflow";  // the inflow's wake needs no alignment
   for (int it = 0; it < iterations; ++it) {
     // Wake: per strip, +leg(j+1) - leg(j) with the strip's trailing-edge circulation, all blades.
     std::vector<Eigen::Vector3d> Vw(static_cast<std::size_t>(NM * L.N), Eigen::Vector3d::Zero());
