@@ -1,6 +1,8 @@
 #include "propwave/seakeeping/wave_green.hpp"
 
 #include <Eigen/Geometry>
+#include <math.h>  // j0, j1, y0, y1
+
 #include <cmath>
 
 #include "propwave/core/constants.hpp"
@@ -10,6 +12,12 @@
 namespace propwave::wave_green {
 namespace {
 using cd = std::complex<double>;
+
+// Bessel functions of order 0 and 1: the C library's j0, j1, y0, y1 (POSIX; glibc's are the
+// fdlibm rational approximations, accurate to a few ulp). std::cyl_bessel_j and
+// std::cyl_neumann give the same values but by series and took half of a panel solve's time.
+double bessel_j(int n, double x) { return n == 0 ? ::j0(x) : ::j1(x); }
+double bessel_y(int n, double x) { return n == 0 ? ::y0(x) : ::y1(x); }
 
 // The asymptotic series of H_n(x) - Y_n(x) for large x (A&S 12.1.31): from the integral
 // (2 (x/2)^n / (sqrt(pi) Gamma(n + 1/2))) int_0^inf e^{-x t} (1 + t^2)^{n - 1/2} dt with
@@ -46,7 +54,7 @@ namespace {
 // n = 0, 1, for x <= 20; beyond it the asymptotic series of H_n - Y_n plus Y_n.
 double struve(int n, double x) {
   if (x < 0) throw NumericalError("struve: negative argument");
-  if (x > 20.0) return struve_minus_neumann_asymptotic(n, x) + std::cyl_neumann(static_cast<double>(n), x);
+  if (x > 20.0) return struve_minus_neumann_asymptotic(n, x) + bessel_y(n, x);
   // first terms: H0 2x/pi, H1 2x^2/(3 pi)
   double term = n == 0 ? 2.0 * x / pi : 2.0 * x * x / (3.0 * pi), sum = term;
   const double q = 0.25 * x * x;
@@ -92,7 +100,7 @@ Havelock havelock_pv(double h, double v) {
     for (std::size_t k = 0; k < q.nodes.size(); ++k) {
       const double tau = 0.5 * a * (q.nodes[k] + 1.0), w = 0.5 * a * q.weights[k];
       const double e = std::expm1(tau) - tau - 0.5 * tau * tau;  // e^tau - 1 - tau - tau^2/2
-      const double st = std::hypot(h, tau);
+      const double st = std::sqrt(h * h + tau * tau);  // h > 1e-12 here: no underflow or overflow for hypot to guard
       rem0 += w * e / st;
       rem1 += w * e * h / (st * st * st);
     }
@@ -100,7 +108,7 @@ Havelock havelock_pv(double h, double v) {
     I1 = ea * (i1_0 + i1_1 + i1_2 + rem1);
   }
   const double h0 = struve_h0(h), h1 = struve_h1(h);
-  const double y0 = std::cyl_neumann(0.0, h), y1 = std::cyl_neumann(1.0, h);
+  const double y0 = bessel_y(0, h), y1 = bessel_y(1, h);
   r.F = -0.5 * pi * ea * (h0 + y0) - I0;
   // H0' = 2/pi - H1, Y0' = -Y1
   r.dF_dh = -0.5 * pi * ea * (2.0 / pi - h1 - y1) + I1;
@@ -113,7 +121,7 @@ WavePart wave_part(const Eigen::Vector3d& x, const Eigen::Vector3d& xi, double K
   const double R = std::hypot(dx, dy);
   const double h = K * R, v = K * (x.z() + xi.z());
   const Havelock f = havelock_pv(h, v);
-  const double ev = std::exp(v), j0 = std::cyl_bessel_j(0.0, h), j1 = std::cyl_bessel_j(1.0, h);
+  const double ev = std::exp(v), j0 = bessel_j(0, h), j1 = bessel_j(1, h);
   const cd I{0.0, 1.0};
   const cd W = 2.0 * f.F - 2.0 * pi * I * ev * j0;
   const cd Wh = 2.0 * f.dF_dh + 2.0 * pi * I * ev * j1;
