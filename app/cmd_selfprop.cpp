@@ -1,8 +1,10 @@
 // propwave selfprop CASE.toml: method.md steps 1-4 for every wave case.
+#include <cstdio>
 #include <iostream>
 #include <memory>
 
 #include "commands.hpp"
+#include "progress.hpp"
 #include "propwave/io/case_file.hpp"
 #include "propwave/io/results.hpp"
 #include "propwave/study/pipeline.hpp"
@@ -25,7 +27,10 @@ Action add_selfprop(CLI::App& app) {
   add_format_option(*cmd, o->format);
   add_set_option(*cmd, o->overrides);
   return [o] {
-    const StudyConfig cfg = io::read_case_file(o->file, o->overrides);
+    const StudyConfig cfg = io::read_case_file(o->file, o->overrides, false);
+    TerminalProgress check(stderr, false);  // seconds a wave length with the panel method
+    io::check_study_wave_lengths(cfg, row_progress(check, cfg, "study wave length", "lambda/L"));
+    check.finish();
     const auto waves = evaluate_wave_cases(cfg);
     std::cout << io::render(io::selfprop_table(waves), io::parse_output_format(o->format));
     return 0;

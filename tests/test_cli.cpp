@@ -341,6 +341,21 @@ TEST(Cli, RaoWithThePanelMethod) {
   EXPECT_NE(r.err.find("propwave: wave length 2/2 lambda/L 2"), std::string::npos) << r.err;
 }
 
+// run computes the study's wave lengths with the panel method before the cases (seconds each
+// on the full mesh) and says so on stderr; -q keeps it quiet.
+TEST(Cli, RunReportsThePanelMethodsStudyWaveLengths) {
+  TempDir d;
+  const std::string c = "run '" + (example_dir() / "strip_theory.toml").string() + "' --out '" + (d / "out").string() +
+                        "' --set motions.source=panel --set panel.girth_panels=4 --set 'waves.lambda_over_L=[1.15]'"
+                        " --set 'waves.H_over_lambda=[\"1/60\"]' --set 'motions.configurations=[\"none\"]' --no-figures --format csv";
+  auto r = run_cli(c, d);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.err.find("propwave: study wave length 1/1 lambda/L 1.15"), std::string::npos) << r.err;
+  r = run_cli(c + " -q", d);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_EQ(r.err.find("study wave length"), std::string::npos) << r.err;
+}
+
 TEST(Cli, RaoQuietAndStripTheoryPrintNoProgress) {
   TempDir d;
   const std::string c = "rao '" + (example_dir() / "strip_theory.toml").string() + "' --lambda-over-L 1.15 --format csv";

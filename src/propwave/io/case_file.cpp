@@ -349,14 +349,18 @@ StudyConfig read_case_file(const std::filesystem::path& path,
     rep->finish();
   }
   root.finish();
-  // Every wave length must lie inside the tables that describe it: fail now, naming the table.
-  if (check_study_wave_lengths) {
-    for (double lol : cfg.lambda_over_L) {
-      (void)cfg.motions->at(lol);
-      (void)cfg.added_resistance->sigma_aw(lol);
-    }
-  }
+  if (check_study_wave_lengths) io::check_study_wave_lengths(cfg);
   return cfg;
+}
+
+void check_study_wave_lengths(const StudyConfig& cfg, const std::function<void(std::size_t, std::size_t, double)>& progress) {
+  // Every wave length must lie inside the tables that describe it: fail now, naming the table.
+  std::size_t done = 0;
+  for (double lol : cfg.lambda_over_L) {
+    (void)cfg.motions->at(lol);
+    (void)cfg.added_resistance->sigma_aw(lol);
+    if (progress) progress(++done, cfg.lambda_over_L.size(), lol);
+  }
 }
 
 nlohmann::json resolved_inputs(const StudyConfig& cfg) {

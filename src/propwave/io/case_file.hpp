@@ -1,6 +1,8 @@
 #pragma once
 // The study case file (TOML), documented key by key in docs/case-file.md.
+#include <cstddef>
 #include <filesystem>
+#include <functional>
 
 #include <nlohmann/json.hpp>
 
@@ -16,6 +18,13 @@ namespace propwave::io {
 StudyConfig read_case_file(const std::filesystem::path& path,
                            const std::vector<std::string>& overrides = {},
                            bool check_study_wave_lengths = true);
+
+// The check read_case_file makes with check_study_wave_lengths: the motions and sigma_aw at
+// every study wave length (InputError for one outside a table or a mesh's range). 'progress'
+// is called after each (done, total, lambda/L): with the panel method a wave length takes
+// seconds, and a command that reads the case with the check off calls this with a reporter.
+void check_study_wave_lengths(const StudyConfig& cfg,
+                              const std::function<void(std::size_t, std::size_t, double)>& progress = {});
 
 // Everything the results depend on, including the contents of the tables, as JSON: written
 // into summary.json and hashed into the resume fingerprint.
