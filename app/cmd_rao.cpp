@@ -1,5 +1,6 @@
 // propwave rao CASE.toml --lambda-over-L 0.6:2.0:0.05: heave and pitch transfer functions;
 // propwave radiation CASE.toml --omega 2:8:0.25 [--forward-speed]: the radiation coefficients.
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -13,6 +14,7 @@
 #include "propwave/io/rao_formats.hpp"
 #include "propwave/io/result_table.hpp"
 #include "propwave/io/transfer_functions.hpp"
+#include "propwave/seakeeping/strip_sources.hpp"
 
 namespace propwave::app {
 
@@ -42,6 +44,14 @@ Action add_rao(CLI::App& app) {
     const auto format = io::parse_output_format(o->format);
     const StudyConfig cfg = io::read_case_file(o->file, o->overrides, false);
     const std::vector<double> lol = io::parse_lambda_range(o->range);
+    // Strip theory's wave-frequency diffraction has an approximate long-wave limit: its pitch
+    // transfer function creeps above 1 beyond lambda/L 3 (docs/validation.md section 4).
+    if (const auto st = std::dynamic_pointer_cast<const StripTheoryMotions>(cfg.motions);
+        st && st->setup().options.diffraction == DiffractionFrequency::wave &&
+        std::any_of(lol.begin(), lol.end(), [](double x) { return x > 3.0; }))
+      std::cerr << "propwave: note: beyond lambda/L 3 strip theory's wave-frequency diffraction leaves a pitch excess"
+                   " (1.04 at 3, 1.12 at 40); strip_theory.diffraction_frequency = \"encounter\" tends to 1 there"
+                   " (docs/validation.md section 4)\n";
     TerminalProgress progress(stderr, o->quiet);
     const io::ResultTable t = io::transfer_function_table(cfg, lol, o->sigma, row_progress(progress, cfg, "wave length", "lambda/L"));
     progress.finish();

@@ -356,6 +356,22 @@ TEST(Cli, RunReportsThePanelMethodsStudyWaveLengths) {
   EXPECT_EQ(r.err.find("study wave length"), std::string::npos) << r.err;
 }
 
+// Very long waves with strip theory's default (wave-frequency) diffraction: a note on stderr
+// names the pitch excess and the form that tends to 1; none for the encounter-frequency form.
+TEST(Cli, RaoNotesStripTheorysLongWavePitchExcess) {
+  TempDir d;
+  const std::string c = "rao '" + (example_dir() / "strip_theory.toml").string() + "' --lambda-over-L 2,40 --format csv";
+  auto r = run_cli(c, d);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.err.find("pitch excess"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("diffraction_frequency = \"encounter\""), std::string::npos) << r.err;
+  r = run_cli(c + " --set strip_theory.diffraction_frequency=encounter", d);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_EQ(r.err.find("pitch excess"), std::string::npos) << r.err;
+  r = run_cli("rao '" + (example_dir() / "strip_theory.toml").string() + "' --lambda-over-L 1.15,2.5 --format csv", d);
+  EXPECT_EQ(r.err.find("pitch excess"), std::string::npos) << r.err;
+}
+
 TEST(Cli, RaoQuietAndStripTheoryPrintNoProgress) {
   TempDir d;
   const std::string c = "rao '" + (example_dir() / "strip_theory.toml").string() + "' --lambda-over-L 1.15 --format csv";
