@@ -364,6 +364,23 @@ TEST(Vlm, TimeDomainWithoutMotionReachesTheSteadyMean) {
   EXPECT_NEAR(o.KF.z(), 0.0, 1e-4 * st.KT);
 }
 
+// The time-domain wake's trailing lines bend at the half step (the water that left the
+// trailing edge between two shed rows), so that the newest rings follow the helix instead of
+// its chords: the mean thrust at 12 degrees a step then comes within 0.8 % of the one at 6
+// (measured 0.45 % on this lattice; with straight chords 1.35 %), and both within 1 % of the
+// steady mode (measured -0.41 % and +0.04 %; straight chords: -1.59 % and -0.25 %).
+TEST(Vlm, TimeDomainNearWakeBendsAtTheHalfStep) {
+  const PropellerModel m = model_of(propellers() / "kp505_equivalent.toml");
+  const VlmSolver solver(lattice(10, 6), m);
+  const double n = 13.38, J = 0.5;
+  const auto st = solver.steady(J * n * 0.25, n, fresh_water(15));
+  const ObliqueLoads coarse = oblique_inflow(solver, m, J, 0.0, n, fresh_water(15), 8, 12);
+  const ObliqueLoads fine = oblique_inflow(solver, m, J, 0.0, n, fresh_water(15), 8, 6);
+  EXPECT_NEAR(coarse.KF.x() / fine.KF.x(), 1.0, 0.008);
+  EXPECT_NEAR(fine.KF.x() / st.KT, 1.0, 0.01);
+  EXPECT_NEAR(coarse.KF.x() / st.KT, 1.0, 0.01);
+}
+
 // The wake's merge schedule converges on the unmerged wake: with the default 32 rows per
 // doubled level the mean thrust is within 0.3 % of a wake kept at full time resolution (no
 // merging), while the earlier 8 rows per level sat far higher (merged rings are straight

@@ -20,6 +20,11 @@ struct WakeBlade {
   std::vector<std::vector<Eigen::Vector3d>> rows;  // row 0: the trailing edge now
   std::vector<std::vector<double>> gamma;          // interval k between rows k and k+1
   std::vector<int> span;                           // steps per interval
+  // Interval k's trailing lines bend at mid[k]: the water that left the trailing edge half a
+  // step after row k + 1's, convected since. Single-step intervals only (empty once merged):
+  // a straight line between rows a step apart is a chord inside the helix, and next to the
+  // trailing edge it lowered K_T by about 0.5 % at 6 degrees a step (docs/validation.md).
+  std::vector<std::vector<Eigen::Vector3d>> mid;
 };
 
 // A bound segment with its net-strength weights over the ring strengths.
@@ -42,21 +47,23 @@ UnsteadyOutput run_unsteady(const Lattice& L, const VlmSettings& s, const Solver
   const double u0 = s.wake_alignment == "inflow" ? 0.0 : steady.u0_mps;
 
   // Implicit Kutta ring behind each trailing-edge ring: from the trailing edge now to where
-  // it was one step ago under steady rotation and convection (blade frame).
-  auto nominal_previous = [&](const Eigen::Vector3d& p) {
-    Eigen::Vector3d q = rotate_x(p, -L.spin_sign * omega * dt);
-    q.x() -= (VA + u0) * dt;
+  // it was one step ago under steady rotation and convection (blade frame), its trailing
+  // sides bent at the half step like the shed rows' (WakeBlade::mid).
+  auto nominal_back = [&](const Eigen::Vector3d& p, double tau) {
+    Eigen::Vector3d q = rotate_x(p, -L.spin_sign * omega * tau);
+    q.x() -= (VA + u0) * tau;
     return q;
   };
   // Its leading side bends at the strip's mid radius like the trailing-edge ring's trailing
   // side, which it cancels; the shed rows behind it are straight between the node radii.
-  std::vector<std::array<Eigen::Vector3d, 5>> kutta(static_cast<std::size_t>(L.Z * L.N));
+  std::vector<std::array<Eigen::Vector3d, 7>> kutta(static_cast<std::size_t>(L.Z * L.N));
   for (int b = 0; b < L.Z; ++b)
     for (int j = 0; j < L.N; ++j) {
       const auto& te = L.te[static_cast<std::size_t>(b)];
       const Eigen::Vector3d a = te[static_cast<std::size_t>(j)], c = te[static_cast<std::size_t>(j) + 1];
       kutta[static_cast<std::size_t>(b * L.N + j)] = {a, L.te_mid[static_cast<std::size_t>(b)][static_cast<std::size_t>(j)], c,
-                                                      nominal_previous(c), nominal_previous(a)};
+                                                      nominal_back(c, 0.5 * dt), nominal_back(c, dt),
+                                                      nominal_back(a, dt), nominal_back(a, 0.5 * dt)};
     }
   auto full_ring_velocity = [&](int m, const Eigen::Vector3d& p) -> Eigen::Vector3d {
     Eigen::Vector3d v = loop_velocity(L.ring[static_cast<std::size_t>(m)], p, delta);
@@ -145,19 +152,27 @@ UnsteadyOutput run_unsteady(const Lattice& L, const VlmSettings& s, const Solver
     const double t = static_cast<double>(step) * dt;
     const PropellerState st = rq.kinematics.at(t);
     const Eigen::Matrix3d& Rb = st.blade_to_ship;
-    // 1. Convect the wake by one step and shed a new row at the trailing edges.
+    // 1. Convect the wake by one step and shed a new row at the trailing edges, with the
+    //    midpoints of the interval it opens (the trailing edge half a step ago, convected).
+    const PropellerState half = rq.kinematics.at(t - 0.5 * dt);
     for (int b = 0; b < L.Z; ++b) {
       auto& w = wake[static_cast<std::size_t>(b)];
-      for (auto& row : w.rows)
-        for (auto& p : row) p += conv_velocity(p, t - dt) * dt;
-      std::vector<Eigen::Vector3d> te;
-      for (const auto& p : L.te[static_cast<std::size_t>(b)]) te.push_back(st.position_of(p));
+      for (auto* set : {&w.rows, &w.mid})
+        for (auto& row : *set)
+          for (auto& p : row) p += conv_velocity(p, t - dt) * dt;
+      std::vector<Eigen::Vector3d> te, mid;
+      for (const auto& p : L.te[static_cast<std::size_t>(b)]) {
+        te.push_back(st.position_of(p));
+        const Eigen::Vector3d q = half.position_of(p);
+        mid.push_back(q + conv_velocity(q, t - 0.5 * dt) * (0.5 * dt));
+      }
       if (w.rows.empty()) {
         w.rows.push_back(std::move(te));
       } else {
         w.rows.insert(w.rows.begin(), std::move(te));
         w.gamma.insert(w.gamma.begin(), std::vector<double>(static_cast<std::size_t>(L.N), 0.0));  // ring 0: set after the solve
         w.span.insert(w.span.begin(), 1);
+        w.mid.insert(w.mid.begin(), std::move(mid));
       }
     }
     // 2. Wake-induced velocities at the control points (rings k >= 1; ring 0 is in A). The far
@@ -189,9 +204,17 @@ UnsteadyOutput run_unsteady(const Lattice& L, const VlmSettings& s, const Solver
           const auto& next = w.rows[k + 1];
           SegmentSet& tset = far[k] ? wf : ws;
           if (&tset == &wf && !far_now) continue;
+          const auto& bend = w.mid[k];
           for (int j = 0; j <= L.N; ++j) {
             const double g = (j > 0 ? w.gamma[k][static_cast<std::size_t>(j) - 1] : 0.0) - (j < L.N ? w.gamma[k][static_cast<std::size_t>(j)] : 0.0);
-            if (g != 0.0) tset.add(row[static_cast<std::size_t>(j)], next[static_cast<std::size_t>(j)], g);
+            if (g == 0.0) continue;
+            const auto jj = static_cast<std::size_t>(j);
+            if (bend.empty()) {
+              tset.add(row[jj], next[jj], g);
+            } else {
+              tset.add(row[jj], bend[jj], g);
+              tset.add(bend[jj], next[jj], g);
+            }
           }
         }
       }
@@ -295,6 +318,8 @@ UnsteadyOutput run_unsteady(const Lattice& L, const VlmSettings& s, const Solver
           w.rows.erase(w.rows.begin() + static_cast<std::ptrdiff_t>(b));
           w.gamma.erase(w.gamma.begin() + static_cast<std::ptrdiff_t>(b));
           w.span.erase(w.span.begin() + static_cast<std::ptrdiff_t>(b));
+          w.mid[a].clear();  // a merged ring is a straight chord again
+          w.mid.erase(w.mid.begin() + static_cast<std::ptrdiff_t>(b));
           end = a;
         }
         start = end;
@@ -306,6 +331,7 @@ UnsteadyOutput run_unsteady(const Lattice& L, const VlmSettings& s, const Solver
         w.span.pop_back();
         w.gamma.pop_back();
         w.rows.pop_back();
+        w.mid.pop_back();
       }
     }
   }
