@@ -350,14 +350,25 @@ TEST(Vlm, SteadyWakePiecesAreShortAtTheTrailingEdge) {
   EXPECT_LT(u.KT / f.KT, 0.995);
 }
 
+// The KP505-equivalent on a 10 x 6 lattice and its steady mode at (J, n), against which the
+// time-domain checks below run it in an axial stream.
+struct SmallKp505 {
+  PropellerModel m = model_of(propellers() / "kp505_equivalent.toml");
+  VlmSolver solver{lattice(10, 6), m};
+  double J, n;
+  vlm::SteadyResult st = solver.steady(J * n * m.diameter_m, n, fresh_water(15));
+  SmallKp505(double J_, double n_) : J(J_), n(n_) {}
+  ObliqueLoads axial(double revolutions, double degrees) const {
+    return oblique_inflow(solver, m, J, 0.0, n, fresh_water(15), revolutions, degrees);
+  }
+};
+
 // The no-motion time-domain run settles to the steady mode's mean, and a symmetric case gives
 // no mean side force.
 TEST(Vlm, TimeDomainWithoutMotionReachesTheSteadyMean) {
-  const PropellerModel m = model_of(propellers() / "kp505_equivalent.toml");
-  const VlmSolver solver(lattice(10, 6), m);
-  const double n = 13.4, J = 0.52;
-  const auto st = solver.steady(J * n * 0.25, n, fresh_water(15));
-  const ObliqueLoads o = oblique_inflow(solver, m, J, 0.0, n, fresh_water(15), 10, 8);
+  const SmallKp505 p(0.52, 13.4);
+  const auto& st = p.st;
+  const ObliqueLoads o = p.axial(10, 8);
   EXPECT_NEAR(o.KF.x() / st.KT, 1.0, 0.015);
   EXPECT_NEAR(-o.KM.x() / st.KQ, 1.0, 0.015);
   EXPECT_NEAR(o.KF.y(), 0.0, 1e-4 * st.KT);
@@ -370,12 +381,9 @@ TEST(Vlm, TimeDomainWithoutMotionReachesTheSteadyMean) {
 // (measured 0.45 % on this lattice; with straight chords 1.35 %), and both within 1 % of the
 // steady mode (measured -0.41 % and +0.04 %; straight chords: -1.59 % and -0.25 %).
 TEST(Vlm, TimeDomainNearWakeBendsAtTheHalfStep) {
-  const PropellerModel m = model_of(propellers() / "kp505_equivalent.toml");
-  const VlmSolver solver(lattice(10, 6), m);
-  const double n = 13.38, J = 0.5;
-  const auto st = solver.steady(J * n * 0.25, n, fresh_water(15));
-  const ObliqueLoads coarse = oblique_inflow(solver, m, J, 0.0, n, fresh_water(15), 8, 12);
-  const ObliqueLoads fine = oblique_inflow(solver, m, J, 0.0, n, fresh_water(15), 8, 6);
+  const SmallKp505 p(0.5, 13.38);
+  const auto& st = p.st;
+  const ObliqueLoads coarse = p.axial(8, 12), fine = p.axial(8, 6);
   EXPECT_NEAR(coarse.KF.x() / fine.KF.x(), 1.0, 0.008);
   EXPECT_NEAR(fine.KF.x() / st.KT, 1.0, 0.01);
   EXPECT_NEAR(coarse.KF.x() / st.KT, 1.0, 0.01);
