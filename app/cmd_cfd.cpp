@@ -1,5 +1,4 @@
 // propwave cfd setup|run|post|check-motion: the RANS path through OpenFOAM (docs/cfd.md).
-#include <cstdio>
 #include <iostream>
 #include <memory>
 
@@ -153,9 +152,7 @@ Action add_cfd(CLI::App& app) {
   return [=] {
     if (setup->parsed()) {
       const StudyConfig cfg = io::read_case_file(so->file, so->overrides, false);
-      TerminalProgress wave_progress(stderr, false);  // seconds a wave length with the panel method
-      io::check_study_wave_lengths(cfg, row_progress(wave_progress, cfg, "study wave length", "lambda/L"));
-      wave_progress.finish();
+      check_study_wave_lengths(cfg, false);  // seconds a wave length with the panel method
       cfd::OpenFoamSettings s;
       s.mesh = cfd::parse_mesh_level(so->mesh);
       s.degrees_per_step = so->degrees;

@@ -41,11 +41,7 @@ Action add_run(CLI::App& app) {
   return [o] {
     const auto format = io::parse_output_format(o->format);
     const StudyConfig cfg = io::read_case_file(o->file, o->overrides, false);
-    {  // the study's wave lengths checked (and, for the panel method, computed) with progress
-      TerminalProgress check(stderr, o->quiet);
-      io::check_study_wave_lengths(cfg, row_progress(check, cfg, "study wave length", "lambda/L"));
-      check.finish();
-    }
+    check_study_wave_lengths(cfg, o->quiet);  // checked (for the panel method, computed) with progress
     const nlohmann::json inputs = io::resolved_inputs(cfg);
     RunOptions ro;
     ro.jobs = o->jobs == 0 ? static_cast<int>(available_cores()) : o->jobs;

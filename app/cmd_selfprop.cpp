@@ -1,5 +1,4 @@
 // propwave selfprop CASE.toml: method.md steps 1-4 for every wave case.
-#include <cstdio>
 #include <iostream>
 #include <memory>
 
@@ -28,9 +27,7 @@ Action add_selfprop(CLI::App& app) {
   add_set_option(*cmd, o->overrides);
   return [o] {
     const StudyConfig cfg = io::read_case_file(o->file, o->overrides, false);
-    TerminalProgress check(stderr, false);  // seconds a wave length with the panel method
-    io::check_study_wave_lengths(cfg, row_progress(check, cfg, "study wave length", "lambda/L"));
-    check.finish();
+    check_study_wave_lengths(cfg, false);  // seconds a wave length with the panel method
     const auto waves = evaluate_wave_cases(cfg);
     std::cout << io::render(io::selfprop_table(waves), io::parse_output_format(o->format));
     return 0;

@@ -6,6 +6,7 @@
 
 #include <memory>
 
+#include "propwave/io/case_file.hpp"
 #include "propwave/seakeeping/strip_sources.hpp"
 
 namespace propwave::app {
@@ -45,6 +46,12 @@ io::RowProgress row_progress(TerminalProgress& p, const StudyConfig& cfg, const 
            fmt::format("{:.2f} s", std::chrono::duration<double>(now - *last).count()));
     *last = now;
   };
+}
+
+void check_study_wave_lengths(const StudyConfig& cfg, bool quiet) {
+  TerminalProgress p(stderr, quiet);
+  io::check_study_wave_lengths(cfg, row_progress(p, cfg, "study wave length", "lambda/L"));
+  p.finish();
 }
 
 void TerminalProgress::finish() {

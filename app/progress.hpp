@@ -32,4 +32,9 @@ class TerminalProgress final : public ProgressSink {
 io::RowProgress row_progress(TerminalProgress& p, const StudyConfig& cfg, const std::string& kind,
                              const std::string& label);
 
+// io::check_study_wave_lengths with "study wave length i/n" progress on stderr (shown for the
+// panel method only, unless quiet): what run, selfprop and cfd setup do after reading a case
+// with the check off.
+void check_study_wave_lengths(const StudyConfig& cfg, bool quiet);
+
 }  // namespace propwave::app
