@@ -36,25 +36,6 @@ const HavelockRef havelock_table[] = {
     {3.0, 0.0, -1.49407260049409, 1.11238175807361, -1.16073926716076},
     {0.5, -4.0, -0.356604205490203, 0.0118178172552304, -0.108534736311786}};
 
-std::vector<FlatPanel> half_hemisphere(int n_polar) {
-  // radius 1, centre on the free surface; y >= 0 half; n_polar x 2 n_polar panels
-  const int n_az = 2 * n_polar;
-  auto pt = [](double th, double ph) {
-    return Eigen::Vector3d(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), -std::cos(th));
-  };
-  std::vector<FlatPanel> v;
-  for (int i = 0; i < n_polar; ++i)
-    for (int j = 0; j < n_az; ++j) {
-      const double t0 = 0.5 * pi * i / n_polar, t1 = 0.5 * pi * (i + 1) / n_polar;
-      const double p0 = pi * j / n_az, p1 = pi * (j + 1) / n_az;
-      FlatPanel p = wave_green::make_flat_panel({pt(t1, p0), pt(t1, p1), pt(t0, p1), pt(t0, p0)});
-      if (p.vertices.size() < 3) continue;
-      if (p.normal.dot(p.centroid) < 0) p = wave_green::make_flat_panel({pt(t0, p0), pt(t0, p1), pt(t1, p1), pt(t1, p0)});
-      v.push_back(p);
-    }
-  return v;
-}
-
 // Points of the hemisphere's interior free surface (z = 0, r < 1, y > 0): 'rings' rings out to
 // r = 0.95, about as many points on each as fit at the rings' spacing.
 std::vector<Eigen::Vector3d> hemisphere_lid(int rings) {

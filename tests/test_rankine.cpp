@@ -168,3 +168,110 @@ TEST(RankinePanel, PressureForcesDrawTowardsTucksWithTheFreeSurfacePanels) {
   EXPECT_LT(gap[1][0], 0.85 * gap[0][0]);  // measured 4928 against 6554 kg m^2/s
   EXPECT_LT(gap[1][1], 0.85 * gap[0][1]);  // 1482 against 1950 kg m/s
 }
+
+// The double-body flow on a floating hemisphere, whose double body is a sphere in the stream
+// -U x: Phi = -U x (1 + a^3 / (2 r^3)) (Lamb 1932, art. 92), W = -(3/2) U (e_x - n_x n) on it.
+// Against the exact field at each panel's direction: W, (n . grad) W (central differences of the
+// exact gradient across the surface), the m-terms m_3 = -(n . grad) W_z and
+// m_5 = -(n . grad)(z W_x - x W_z) (zero on a sphere: turning it does not change it), and the
+// pressure -rho/2 (|W|^2 - U^2). The mesh's pole is a fan of triangles whose neighbours all lie
+// on one circle; there the curvature comes out wrong, and the error spreads through the fits
+// for a few rings. So two measures: on every panel outside the fan's two rings (measured rms:
+// W 0.6 %, (n . grad) W 4.2 %, m_3 6.3 %, m_5 0.5 % of m_3's size, p 2.2 %; m_3 3 to 11 % in
+// rings 3 to 6) and from the seventh ring (polar angle 39 degrees) to the waterline, where
+// nothing of the fan reaches (W 0.15 %, (n . grad) W 0.34 %, m_3 0.14 %, m_5 0.07 %, p 0.5 %;
+// m_3 0.1 to 0.2 % in every ring). The ship meshes have no fan.
+TEST(RankinePanel, DoubleBodyFlowOnASphereIsLambs) {
+  const int rings = 16;
+  const PanelMesh mesh = make_panel_mesh(half_hemisphere(rings));
+  const HullGradient grad = hull_gradient(mesh, true);
+  const double U = 1.5, rho = 1000.0;
+  const DoubleBodyFlow f = double_body_flow(mesh, grad, U, 0.0, rho);
+  auto exact_W = [U](const Eigen::Vector3d& x) {
+    const double r = x.norm(), r3 = r * r * r;
+    return Eigen::Vector3d(-U * (1.0 + 0.5 / r3) * Eigen::Vector3d::UnitX() + U * 1.5 * x.x() / (r3 * r * r) * x);
+  };
+  // Squared errors and scales [0: outside the fan, 1: from the seventh ring] of W, (n . grad) W,
+  // m_3, m_5 (against m_3's scale) and p.
+  double e[2][5] = {}, s[2][5] = {};
+  const double h = 1e-5;
+  for (std::size_t i = 0; i < mesh.panels.size(); ++i) {
+    const auto ii = static_cast<Eigen::Index>(i);
+    const Eigen::Vector3d n = mesh.panels[i].centroid.normalized();
+    const int ring = static_cast<int>(std::acos(-n.z()) / (0.5 * pi / rings));
+    if (ring < 2) continue;
+    const Eigen::Vector3d W = exact_W(n), nW = (exact_W(n * (1 + h)) - exact_W(n * (1 - h))) / (2 * h);
+    const double m3 = -nW.z(), m5 = -(n.z() * W.x() - n.x() * W.z() + n.z() * nW.x() - n.x() * nW.z());
+    const double p = -0.5 * rho * (W.squaredNorm() - U * U);
+    const double err[5] = {(f.velocity.row(ii).transpose() - W).squaredNorm(),
+                           (f.normal_derivative.row(ii).transpose() - nW).squaredNorm(), std::pow(f.m(ii, 0) - m3, 2),
+                           std::pow(f.m(ii, 1) - m5, 2), std::pow(f.pressure(ii) - p, 2)};
+    const double scale[5] = {W.squaredNorm(), nW.squaredNorm(), m3 * m3, m3 * m3, p * p};
+    for (int set = 0; set < 2; ++set) {
+      if (set == 1 && ring < 7) continue;
+      for (int q = 0; q < 5; ++q) {
+        e[set][q] += err[q];
+        s[set][q] += scale[q];
+      }
+    }
+  }
+  const double tol[2][5] = {{0.01, 0.06, 0.08, 0.01, 0.03}, {0.003, 0.007, 0.004, 0.002, 0.01}};
+  const char* what[5] = {"W", "(n . grad) W", "m_3", "m_5", "p"};
+  for (int set = 0; set < 2; ++set)
+    for (int q = 0; q < 5; ++q)
+      EXPECT_LT(std::sqrt(e[set][q] / s[set][q]), tol[set][q]) << what[q] << (set == 0 ? " outside the fan" : " from ring 7");
+}
+
+// The double body on the KCS at Fr 0.26 (the NMRI offsets, 12 girth panels): the stream
+// stagnates at the bow and runs faster than the ship round the bilge and the skeg, and its
+// pressure pulls the hull down (the sinkage force; measured -578 N, 3.6 % of the weight). With
+// its m-terms the damping converges with the girth panels and the pitch-heave coupling B35
+// rises above the uniform stream's (coarse free surface: 10 rows, 0.05 Lpp).
+TEST(RankinePanel, DoubleBodyOnTheKcsConvergesWithTheGirthPanels) {
+  const Water water = fresh_water(15.0);
+  const double U = 2.196, rho = water.density_kgpm3;
+  const PanelMesh& hull = kcs_hull();
+  const DoubleBodyFlow f = double_body_flow(hull, hull_gradient(hull, true), U, kcs_model().zg_m, rho);
+  double w_bow = 1e9, w_max = 0, Fz = 0;
+  for (std::size_t i = 0; i < hull.panels.size(); ++i) {
+    const auto& p = hull.panels[i];
+    const double w = f.velocity.row(static_cast<Eigen::Index>(i)).norm() / U;
+    w_max = std::max(w_max, w);
+    if (p.centroid.x() > 0.45 * kcs_model().lpp_m) w_bow = std::min(w_bow, w);
+    Fz += -f.pressure(static_cast<Eigen::Index>(i)) * p.normal.z() * 2.0 * p.area;
+  }
+  const double weight = rho * water.gravity_mps2 * kcs_model().volume_m3;
+  EXPECT_LT(w_bow, 0.1);   // measured 0.003
+  EXPECT_GT(w_max, 1.2);   // 2.01, at the skeg
+  EXPECT_LT(w_max, 2.5);
+  EXPECT_LT(Fz, -0.01 * weight);
+  EXPECT_GT(Fz, -0.1 * weight);
+  auto solve = [&](int girth, RankineOptions::SteadyFlow sf) {
+    RankineOptions o;
+    o.rows = 10;
+    o.dx_L = 0.05;
+    o.steady_flow = sf;
+    return rankine_solve(kcs_model(), make_panel_mesh(kcs_model(), girth, false), make_free_surface_grid(kcs_model(), o, false), o,
+                         omega_115, U, 0.0, water)
+        .coefficients;
+  };
+  // Measured (kg, kg/s, kg m, kg m/s, kg m^2, kg m^2/s), girth 12 / 16 / 20: B33 4702 / 4672 / 4700,
+  // B35 6797 / 6765 / 6864, B55 13717 / 13668 / 13981, A33 1945 / 1935 / 2002, A55 7045 / 6904 /
+  // 7479, A35 849 / 817 / 985 (the least settled: the ends' second derivatives); the uniform
+  // stream at 12: B35 6139, A33 1826, A55 6623.
+  const auto u = solve(12, RankineOptions::SteadyFlow::uniform);
+  const auto d12 = solve(12, RankineOptions::SteadyFlow::double_body);
+  for (int girth : {16, 20}) {
+    const auto d = solve(girth, RankineOptions::SteadyFlow::double_body);
+    for (int j = 0; j < 2; ++j)
+      for (int k = 0; k < 2; ++k)
+        if (!(j == 1 && k == 0)) {
+          EXPECT_NEAR(d.damping(j, k), d12.damping(j, k), 0.03 * d12.damping(j, k)) << "B" << j << k << ", girth " << girth;
+        }
+    EXPECT_NEAR(d.added_mass(0, 0), d12.added_mass(0, 0), 0.1 * d12.added_mass(0, 0)) << girth;
+    EXPECT_NEAR(d.added_mass(1, 1), d12.added_mass(1, 1), 0.1 * d12.added_mass(1, 1)) << girth;
+    EXPECT_NEAR(d.added_mass(0, 1), d12.added_mass(0, 1), 0.25 * d12.added_mass(0, 1)) << girth;
+    EXPECT_GT(d.damping(0, 1), 1.05 * u.damping(0, 1)) << girth;
+  }
+  EXPECT_GT(d12.damping(0, 1), 1.05 * u.damping(0, 1));
+}

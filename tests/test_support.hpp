@@ -13,7 +13,9 @@
 #include <sys/wait.h>
 
 #include "propwave/io/hull_io.hpp"
+#include "propwave/core/constants.hpp"
 #include "propwave/seakeeping/strip_theory.hpp"
+#include "propwave/seakeeping/wave_green.hpp"
 
 namespace propwave::test {
 
@@ -40,6 +42,26 @@ inline const StripModel& kcs_offsets_model() {
   static const StripModel m =
       make_strip_model(scaled(io::read_nmri_fix(shared_dir() / "data/kcs/kcs.fix", 230.0), 1.0 / 31.6), kcs_model_ship());
   return m;
+}
+
+// A floating hemisphere of radius 1, centre on the free surface: its y >= 0 half in
+// n_polar x 2 n_polar flat panels, normals out of the body.
+inline std::vector<wave_green::FlatPanel> half_hemisphere(int n_polar) {
+  const int n_az = 2 * n_polar;
+  auto pt = [](double th, double ph) {
+    return Eigen::Vector3d(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), -std::cos(th));
+  };
+  std::vector<wave_green::FlatPanel> v;
+  for (int i = 0; i < n_polar; ++i)
+    for (int j = 0; j < n_az; ++j) {
+      const double t0 = 0.5 * pi * i / n_polar, t1 = 0.5 * pi * (i + 1) / n_polar;
+      const double p0 = pi * j / n_az, p1 = pi * (j + 1) / n_az;
+      wave_green::FlatPanel p = wave_green::make_flat_panel({pt(t1, p0), pt(t1, p1), pt(t0, p1), pt(t0, p0)});
+      if (p.vertices.size() < 3) continue;
+      if (p.normal.dot(p.centroid) < 0) p = wave_green::make_flat_panel({pt(t0, p0), pt(t0, p1), pt(t1, p1), pt(t1, p0)});
+      v.push_back(p);
+    }
+  return v;
 }
 
 class TempDir {

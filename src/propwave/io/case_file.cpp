@@ -256,6 +256,9 @@ std::shared_ptr<const PanelSetup> make_panel(const std::shared_ptr<const StripSe
     r.downstream_L = t->number_in("rankine_downstream_L", r.downstream_L, 0.1, 5.0, "the free surface behind the stern in Lpp, 0.1 to 5");
     if (t->choice("rankine_forces", {"tuck", "pressure"}, std::string("tuck")) == "pressure")
       r.forces = RankineOptions::Forces::pressure;
+    if (t->choice("rankine_steady_flow", {"uniform", "double_body"}, std::string("uniform")) == "double_body")
+      r.steady_flow = RankineOptions::SteadyFlow::double_body;
+    r.steady_restoring = t->bool_or("rankine_steady_restoring", false);
     t->finish();
   }
   setup->mesh = make_panel_mesh(strip->model, setup->options.girth_panels, setup->options.remove_irregular_frequencies);
@@ -433,7 +436,9 @@ nlohmann::json resolved_inputs(const StudyConfig& cfg) {
       j["hull"]["panel"]["rankine"] = {{"dx_L", r.dx_L}, {"rows", r.rows}, {"side_L", r.side_L}, {"upstream_L", r.upstream_L},
                                        {"downstream_L", r.downstream_L}, {"beach_fraction", r.beach_fraction},
                                        {"beach_strength", r.beach_strength},
-                                       {"forces", r.forces == RankineOptions::Forces::pressure ? "pressure" : "tuck"}};
+                                       {"forces", r.forces == RankineOptions::Forces::pressure ? "pressure" : "tuck"},
+                                       {"steady_flow", r.steady_flow == RankineOptions::SteadyFlow::double_body ? "double_body" : "uniform"},
+                                       {"steady_restoring", r.steady_restoring}};
     }
   }
   const Ship& s = cfg.ship;

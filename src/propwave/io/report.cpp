@@ -68,9 +68,11 @@ std::string report_markdown(const StudyConfig& cfg, const StudyResult& res,
     const PanelSetup& ps = *cfg.panel;
     if (ps.options.free_surface == PanelOptions::FreeSurface::rankine)
       how = fmt::format(" (forward-speed Rankine panel method: {} panels on the half hull, free-surface panels {:.3g} Lpp long, "
-                        "{} across, {:.3g} Lpp to the side; hull forces by {})",
+                        "{} across, {:.3g} Lpp to the side; hull forces by {}; hull conditions about {})",
                         ps.mesh.panels.size(), ps.rankine.dx_L, ps.rankine.rows, ps.rankine.side_L,
-                        ps.rankine.forces == RankineOptions::Forces::pressure ? "pressure integration" : "Tuck's theorem");
+                        ps.rankine.forces == RankineOptions::Forces::pressure ? "pressure integration" : "Tuck's theorem",
+                        ps.rankine.steady_flow == RankineOptions::SteadyFlow::double_body ? "the double-body flow"
+                                                                                           : "the uniform stream");
     else
     how = fmt::format(" (3-D panel method: {} panels on the half hull, {}; diffraction at the {} frequency)",
                       ps.mesh.panels.size(),

@@ -3,8 +3,10 @@
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "propwave/core/constants.hpp"
 #include "propwave/core/error.hpp"
@@ -153,38 +155,63 @@ FreeSurfaceGrid make_free_surface_grid(const StripModel& m, const RankineOptions
   return g;
 }
 
-HullXDerivative hull_x_derivative(const PanelMesh& hull) {
+HullGradient hull_gradient(const PanelMesh& hull, bool surface_images) {
   const auto& P = hull.panels;
   const std::size_t n = P.size();
-  HullXDerivative out;
-  out.G = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
-  out.h = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
-  Eigen::MatrixXd& G = out.G;
+  const auto N_ = static_cast<Eigen::Index>(n);
+  HullGradient out;
+  out.surface_images = surface_images;
+  const int images = surface_images ? 4 : 2;
+  for (std::size_t k = 0; k < 3; ++k) {
+    for (std::size_t m = 0; m < static_cast<std::size_t>(images); ++m) out.T[m][k] = Eigen::MatrixXd::Zero(N_, N_);
+    out.c[k] = Eigen::VectorXd::Zero(N_);
+  }
+  // Slivers (under 1e-3 of the median area, where a station is barely wetted, as the KCS's
+  // transom is by 0.6 mm at model scale) are neither fitted nor used in the fits of the double
+  // body: their neighbours lie on a line and the fitted gradients there run to 1e10.
+  std::vector<bool> sliver(n, false);
+  if (surface_images && n > 0) {
+    std::vector<double> a;
+    for (const auto& p : P) a.push_back(p.area);
+    std::nth_element(a.begin(), a.begin() + static_cast<std::ptrdiff_t>(n / 2), a.end());
+    const double median = a[n / 2];
+    for (std::size_t i = 0; i < n; ++i) sliver[i] = P[i].area < 1e-3 * median;
+  }
   constexpr std::size_t neighbours = 8;
+  struct Candidate {
+    double d2;
+    std::size_t j;
+    std::size_t image;
+    Eigen::Vector3d d;
+  };
   for (std::size_t i = 0; i < n; ++i) {
+    if (sliver[i]) continue;
     const Eigen::Vector3d& c = P[i].centroid;
     const Eigen::Vector3d& ni = P[i].normal;
-    // Candidates: the other panels and every panel's mirror image (y -> -y, the same
-    // potential in the symmetric problems), facing within 60 degrees of this one.
-    std::vector<std::pair<double, std::pair<std::size_t, Eigen::Vector3d>>> cand;
-    cand.reserve(2 * n);
+    // Candidates: the other panels and every panel's images, facing within 60 degrees of this one.
+    std::vector<Candidate> cand;
+    cand.reserve(static_cast<std::size_t>(images) * n);
     for (std::size_t j = 0; j < n; ++j)
-      for (int mirror = 0; mirror < 2; ++mirror) {
-        if (j == i && mirror == 0) continue;
+      for (std::size_t m = 0; m < static_cast<std::size_t>(images); ++m) {
+        if ((j == i && m == 0) || sliver[j]) continue;
         Eigen::Vector3d cj = P[j].centroid, nj = P[j].normal;
-        if (mirror == 1) {
+        if (m == 1 || m == 3) {
           cj.y() = -cj.y();
           nj.y() = -nj.y();
         }
+        if (m >= 2) {
+          cj.z() = -cj.z();
+          nj.z() = -nj.z();
+        }
         if (ni.dot(nj) < 0.5) continue;
         const Eigen::Vector3d d = cj - c;
-        cand.push_back({d.squaredNorm(), {j, d}});
+        cand.push_back({d.squaredNorm(), j, m, d});
       }
-    std::sort(cand.begin(), cand.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    // Tangent basis and the weighted least-squares fit phi_j - phi_i - dphi/dn_i (d_j . n_i) =
-    // g . d_j (the normal part of d_j taken out with the known normal derivative), weights 1/|d|^2,
-    // over the nearest 'neighbours', more where they do not span both directions (a station's
-    // own panels, close together, and the next station's further off).
+    std::sort(cand.begin(), cand.end(), [](const Candidate& a, const Candidate& b) { return a.d2 < b.d2; });
+    // Tangent basis and the weighted least-squares fit f_j - f_i - q_i (d_j . n_i) = g . d_j
+    // (the normal part of d_j taken out with the normal derivative q), weights 1/|d|^2, over
+    // the nearest 'neighbours', more where they do not span both directions (a station's own
+    // panels, close together, and the next station's further off).
     const Eigen::Vector3d t1 = ni.cross(std::abs(ni.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitZ()).normalized();
     const Eigen::Vector3d t2 = ni.cross(t1);
     Eigen::Matrix2d N = Eigen::Matrix2d::Zero();
@@ -193,26 +220,161 @@ HullXDerivative hull_x_derivative(const PanelMesh& hull) {
     std::size_t k = 0;
     bool spans = false;
     for (; k < cand.size() && !(k >= neighbours && spans); ++k) {
-      const Eigen::Vector3d& d = cand[k].second.second;
+      const Eigen::Vector3d& d = cand[k].d;
       rows.emplace_back(d.dot(t1), d.dot(t2));
-      wts.push_back(1.0 / cand[k].first);
+      wts.push_back(1.0 / cand[k].d2);
       N += wts.back() * rows.back() * rows.back().transpose();
       const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(N);
       spans = es.eigenvalues()(0) > 0.1 * es.eigenvalues()(1);
     }
+    if (!spans) continue;  // no tangential gradient here
     const auto ii = static_cast<Eigen::Index>(i);
-    out.h(ii) = ni.x();
-    if (!spans) continue;  // no gradient: the x-derivative from n_x dphi/dn only
     const Eigen::Matrix2d Ninv = N.inverse();
-    const Eigen::Vector2d tx(t1.x(), t2.x());  // the x-components of the basis
     for (std::size_t a = 0; a < k; ++a) {
-      const double coef = wts[a] * tx.dot(Ninv * rows[a]);
-      G(ii, static_cast<Eigen::Index>(cand[a].second.first)) += coef;
-      G(ii, ii) -= coef;
-      out.h(ii) -= coef * cand[a].second.second.dot(ni);
+      const Eigen::Vector2d g = wts[a] * (Ninv * rows[a]);
+      const auto jj = static_cast<Eigen::Index>(cand[a].j);
+      for (std::size_t dir = 0; dir < 3; ++dir) {
+        const double coef = g(0) * t1(static_cast<Eigen::Index>(dir)) + g(1) * t2(static_cast<Eigen::Index>(dir));
+        out.T[cand[a].image][dir](ii, jj) += coef;
+        out.T[0][dir](ii, ii) -= coef;
+        out.c[dir](ii) -= coef * cand[a].d.dot(ni);
+      }
     }
   }
   return out;
+}
+
+Eigen::VectorXd HullGradient::tangential(int k, const Eigen::VectorXd& f, int parity_y, int parity_z,
+                                         const Eigen::VectorXd* q) const {
+  const auto kk = static_cast<std::size_t>(k);
+  Eigen::VectorXd g = T[0][kk] * f + static_cast<double>(parity_y) * (T[1][kk] * f);
+  if (surface_images)
+    g += static_cast<double>(parity_z) * (T[2][kk] * f) + static_cast<double>(parity_y * parity_z) * (T[3][kk] * f);
+  if (q) g += c[kk].cwiseProduct(*q);
+  return g;
+}
+
+HullXDerivative hull_x_derivative(const PanelMesh& hull) {
+  const HullGradient g = hull_gradient(hull);
+  HullXDerivative out;
+  out.G = g.T[0][0] + g.T[1][0];
+  out.h = g.c[0];
+  for (std::size_t i = 0; i < hull.panels.size(); ++i) out.h(static_cast<Eigen::Index>(i)) += hull.panels[i].normal.x();
+  return out;
+}
+
+namespace {
+// The panel's image in the calm surface (z -> -z), its corners reversed so that the normal is
+// mirrored too.
+FlatPanel mirrored_in_surface(const FlatPanel& p) {
+  std::vector<Eigen::Vector3d> c(p.vertices.rbegin(), p.vertices.rend());
+  for (auto& v : c) v.z() = -v.z();
+  return wave_green::make_flat_panel(c);
+}
+
+// W . grad phi on the hull for a complex potential phi with normal derivative q (y-symmetric).
+Eigen::VectorXcd stream_derivative(const HullGradient& G, const PanelMesh& hull, const Eigen::MatrixXd& W,
+                                   const Eigen::VectorXcd& phi, const Eigen::VectorXcd& q) {
+  const Eigen::VectorXd pr = phi.real(), pi_ = phi.imag(), qr = q.real(), qi = q.imag();
+  Eigen::VectorXcd out = Eigen::VectorXcd::Zero(phi.size());
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::VectorXd gr = G.tangential(k, pr, 1, 1, &qr), gi = G.tangential(k, pi_, 1, 1, &qi);
+    for (Eigen::Index i = 0; i < phi.size(); ++i) {
+      const double nk = hull.panels[static_cast<std::size_t>(i)].normal(k);
+      out(i) += W(i, k) * cd(gr(i) + nk * qr(i), gi(i) + nk * qi(i));
+    }
+  }
+  return out;
+}
+}  // namespace
+
+DoubleBodyFlow double_body_flow(const PanelMesh& hull, const HullGradient& grad, double U, double zg, double rho) {
+  const std::vector<FlatPanel>& P = hull.panels;
+  const auto n = static_cast<Eigen::Index>(P.size());
+  // Images: the centre plane (y), the calm surface (z) and both.
+  std::array<std::vector<FlatPanel>, 4> img;
+  for (const auto& p : P) {
+    img[0].push_back(p);
+    img[1].push_back(wave_green::mirrored(p));
+    img[2].push_back(mirrored_in_surface(p));
+    img[3].push_back(mirrored_in_surface(img[1].back()));
+  }
+  Eigen::MatrixXd D(n, n), S(n, n);
+  parallel_for(static_cast<std::size_t>(n), [&](std::size_t r) {
+    const auto i = static_cast<Eigen::Index>(r);
+    for (Eigen::Index j = 0; j < n; ++j) {
+      double d = 0, s = 0;
+      for (std::size_t side = 0; side < 4; ++side) {
+        const auto f = wave_green::rankine_influence(img[side][static_cast<std::size_t>(j)], P[r].centroid, side == 0 && j == i);
+        s += f.source;
+        d += f.dipole;
+      }
+      D(i, j) = d;
+      S(i, j) = s;
+    }
+  }, 16);
+  // The disturbance of the stream -U x: d phi / dn = U n_x, so that W . n = 0.
+  Eigen::VectorXd q(n), nx(n), ny(n), nz(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const auto& nn = P[static_cast<std::size_t>(i)].normal;
+    nx(i) = nn.x();
+    ny(i) = nn.y();
+    nz(i) = nn.z();
+    q(i) = U * nn.x();
+  }
+  Eigen::MatrixXd A = -D;
+  A.diagonal().array() += two_pi;
+  const Eigen::VectorXd phi = A.partialPivLu().solve(-S * q);
+  if (!phi.allFinite()) throw NumericalError("rankine: non-finite double-body potential");
+  DoubleBodyFlow f;
+  f.velocity = Eigen::MatrixXd::Zero(n, 3);
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::VectorXd g = grad.tangential(k, phi, 1, 1, &q);
+    for (Eigen::Index i = 0; i < n; ++i) f.velocity(i, k) = g(i) + P[static_cast<std::size_t>(i)].normal(k) * q(i);
+  }
+  f.velocity.col(0).array() -= U;
+  // Surface gradients of the normal (S_ab = d_a n_b) and of W; n_y and W_y are odd in y, n_z
+  // and W_z odd in z on the double body.
+  if (!grad.surface_images) throw std::logic_error("double_body_flow: a gradient without the surface images");
+  const std::array<int, 3> parity = {1, -1, 1}, parity_z = {1, 1, -1};
+  const std::array<const Eigen::VectorXd*, 3> ncomp = {&nx, &ny, &nz};
+  std::array<std::array<Eigen::VectorXd, 3>, 3> dn, dW;  // [b][a] = d_a (n_b), d_a (W_b)
+  for (std::size_t b = 0; b < 3; ++b) {
+    const Eigen::VectorXd Wb = f.velocity.col(static_cast<Eigen::Index>(b));
+    for (std::size_t a = 0; a < 3; ++a) {
+      dn[b][a] = grad.tangential(static_cast<int>(a), *ncomp[b], parity[b], parity_z[b]);
+      dW[b][a] = grad.tangential(static_cast<int>(a), Wb, parity[b], parity_z[b]);
+    }
+  }
+  f.normal_derivative = Eigen::MatrixXd::Zero(n, 3);
+  f.m = Eigen::MatrixXd::Zero(n, 2);
+  f.pressure = Eigen::VectorXd::Zero(n);
+  f.pressure_gradient = Eigen::MatrixXd::Zero(n, 3);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const FlatPanel& p = P[static_cast<std::size_t>(i)];
+    const Eigen::Vector3d W = f.velocity.row(i).transpose();
+    double div = 0;
+    for (std::size_t b = 0; b < 3; ++b) div += dW[b][b](i);
+    Eigen::Vector3d nW;  // (n . grad) W = -S W - (div_s W) n
+    for (std::size_t a = 0; a < 3; ++a) {
+      double sw = 0;
+      for (std::size_t b = 0; b < 3; ++b) sw += dn[b][a](i) * W(static_cast<Eigen::Index>(b));
+      nW(static_cast<Eigen::Index>(a)) = -sw - div * p.normal(static_cast<Eigen::Index>(a));
+    }
+    f.normal_derivative.row(i) = nW.transpose();
+    const double x = p.centroid.x(), zp = p.centroid.z() - zg;
+    f.m(i, 0) = -nW.z();
+    f.m(i, 1) = -(p.normal.z() * W.x() - p.normal.x() * W.z() + zp * nW.x() - x * nW.z());
+    f.pressure(i) = -0.5 * rho * (W.squaredNorm() - U * U);
+    // grad p = -rho sum_b W_b grad W_b, grad W_b = grad_s W_b + n (n . grad) W_b.
+    for (std::size_t a = 0; a < 3; ++a) {
+      double s = 0;
+      for (std::size_t b = 0; b < 3; ++b)
+        s += W(static_cast<Eigen::Index>(b)) * (dW[b][a](i) + p.normal(static_cast<Eigen::Index>(a)) * nW(static_cast<Eigen::Index>(b)));
+      f.pressure_gradient(i, static_cast<Eigen::Index>(a)) = -rho * s;
+    }
+  }
+  return f;
 }
 
 RankineResult rankine_solve(const StripModel& m, const PanelMesh& hull, const FreeSurfaceGrid& fs,
@@ -290,47 +452,71 @@ RankineResult rankine_solve(const StripModel& m, const PanelMesh& hull, const Fr
   A.diagonal().array() += two_pi;
   A.rightCols(nf) += S.rightCols(nf).cast<cd>() * Lf;
 
-  // Right-hand sides on the hull: unit heave and pitch velocity, and the diffraction.
+  // The steady flow on the hull: its velocity W and the m-terms M_3, M_5 of the body condition
+  // d phi_k / dn = i omega n_k + M_k (uniform stream: W = -U x, M_3 = 0, M_5 = U n_3).
   const Eigen::MatrixXd nj = mode_normals(hull, m.zg_m);
+  const bool pressure = o.forces == RankineOptions::Forces::pressure;
+  const bool double_body = o.steady_flow == RankineOptions::SteadyFlow::double_body && U > 0;
+  const HullGradient grad = pressure ? hull_gradient(hull) : HullGradient{};
+  Eigen::MatrixXd Wh = Eigen::MatrixXd::Zero(nh, 3), Mh(nh, 2);
+  Wh.col(0).setConstant(-U);
+  Mh.col(0).setZero();
+  Mh.col(1) = U * nj.col(0);
+  RankineResult res;
+  if (double_body) {
+    const DoubleBodyFlow db = double_body_flow(hull, hull_gradient(hull, true), U, m.zg_m, rho);
+    Wh = db.velocity;
+    Mh = db.m;
+    // The steady pressure's restoring, both halves.
+    for (Eigen::Index i = 0; i < (o.steady_restoring ? nh : 0); ++i) {
+      const auto& p = P[static_cast<std::size_t>(i)];
+      const double a2 = 2.0 * p.area;
+      const Eigen::Vector3d gp = db.pressure_gradient.row(i).transpose();
+      const Eigen::Vector3d xi5(p.centroid.z() - m.zg_m, 0.0, -p.centroid.x());  // e_y x r'
+      const double d3 = gp.z(), d5 = gp.dot(xi5);
+      res.restoring(0, 0) += d3 * nj(i, 0) * a2;
+      res.restoring(0, 1) += (d5 * nj(i, 0) - db.pressure(i) * p.normal.x()) * a2;
+      res.restoring(1, 0) += d3 * nj(i, 1) * a2;
+      res.restoring(1, 1) += d5 * nj(i, 1) * a2;
+    }
+  }
+
+  // Right-hand sides on the hull: unit heave and pitch velocity, the m-terms, and the diffraction.
   const bool diffraction = k > 0;
-  Eigen::MatrixXcd qh(nh, diffraction ? 3 : 2);
+  Eigen::MatrixXcd qh(nh, diffraction ? 5 : 4);
   qh.leftCols(2) = nj.cast<cd>();
+  qh.middleCols(2, 2) = Mh.cast<cd>();
   const double w0 = std::sqrt(g * k);
   Eigen::VectorXcd fk(nh);
   for (Eigen::Index i = 0; i < nh; ++i) {
     const auto& p = P[static_cast<std::size_t>(i)];
     const cd e = std::exp(k * p.centroid.z() + I * k * p.centroid.x());
     fk(i) = e;
-    if (diffraction) qh(i, 2) = -w0 * e * (p.normal.z() + I * p.normal.x());
+    if (diffraction) qh(i, 4) = -w0 * e * (p.normal.z() + I * p.normal.x());
   }
   const Eigen::MatrixXcd rhs = -S.leftCols(nh).cast<cd>() * qh;
   const Eigen::MatrixXcd sol = A.partialPivLu().solve(rhs);
   if (!sol.allFinite()) throw NumericalError("rankine: non-finite potentials at omega_e = " + std::to_string(w));
 
-  // Per unit displacement: phi_3 = i omega psi_3, phi_5 = i omega psi_5 + U psi_3 (m_5 = n_3).
-  const Eigen::VectorXcd phi3 = I * w * sol.col(0).head(nh);
-  const Eigen::VectorXcd phi5 = I * w * sol.col(1).head(nh) + U * sol.col(0).head(nh);
-  RankineResult res;
-  const bool pressure = o.forces == RankineOptions::Forces::pressure;
-  const HullXDerivative Dxh = pressure ? hull_x_derivative(hull) : HullXDerivative{};
-  // dphi/dn on the hull of each solution: unit heave, unit pitch (with U m_5 = U n_3) and the diffraction.
+  // Per unit displacement: phi_k = i omega psi(n_k) + psi(M_k).
+  const Eigen::VectorXcd phi3 = I * w * sol.col(0).head(nh) + sol.col(2).head(nh);
+  const Eigen::VectorXcd phi5 = I * w * sol.col(1).head(nh) + sol.col(3).head(nh);
+  // The force on mode j of a potential phi with normal derivative dphidn: Tuck's theorem,
+  // rho int (i omega n_j - M_j) phi dS, or the pressure rho int (i omega phi + W . grad phi) n_j dS.
   auto force = [&](const Eigen::VectorXcd& phi, const Eigen::VectorXcd& dphidn, int j) {
     cd f = 0;
     if (pressure) {
-      const Eigen::VectorXcd phix = Dxh.G * phi + (Dxh.h.array() * dphidn.array()).matrix();
+      const Eigen::VectorXcd wgrad = stream_derivative(grad, hull, Wh, phi, dphidn);
       for (Eigen::Index i = 0; i < nh; ++i)
-        f += rho * (I * w * phi(i) - U * phix(i)) * nj(i, j) * 2.0 * P[static_cast<std::size_t>(i)].area;
+        f += rho * (I * w * phi(i) + wgrad(i)) * nj(i, j) * 2.0 * P[static_cast<std::size_t>(i)].area;
       return f;
     }
-    for (Eigen::Index i = 0; i < nh; ++i) {
-      const double a2 = 2.0 * P[static_cast<std::size_t>(i)].area;
-      const double mj = j == 1 ? nj(i, 0) : 0.0;
-      f += rho * (I * w * nj(i, j) - U * mj) * phi(i) * a2;
-    }
+    for (Eigen::Index i = 0; i < nh; ++i)
+      f += rho * (I * w * nj(i, j) - Mh(i, j)) * phi(i) * 2.0 * P[static_cast<std::size_t>(i)].area;
     return f;
   };
-  const Eigen::VectorXcd q3 = I * w * nj.col(0).cast<cd>();
-  const Eigen::VectorXcd q5 = (I * w * nj.col(1) + U * nj.col(0)).cast<cd>();
+  const Eigen::VectorXcd q3 = I * w * nj.col(0).cast<cd>() + Mh.col(0).cast<cd>();
+  const Eigen::VectorXcd q5 = I * w * nj.col(1).cast<cd>() + Mh.col(1).cast<cd>();
   for (int j = 0; j < 2; ++j)
     for (int kk = 0; kk < 2; ++kk) {
       const cd F = kk == 0 ? force(phi3, q3, j) : force(phi5, q5, j);  // = omega^2 A - i omega B
@@ -339,11 +525,11 @@ RankineResult rankine_solve(const StripModel& m, const PanelMesh& hull, const Fr
     }
   res.excitation.setZero();
   if (diffraction) {
-    const Eigen::VectorXcd phi7 = sol.col(2).head(nh);
+    const Eigen::VectorXcd phi7 = sol.col(4).head(nh);
     for (int j = 0; j < 2; ++j) {
       cd fkj = 0;
       for (Eigen::Index i = 0; i < nh; ++i) fkj += I * rho * g * fk(i) * nj(i, j) * 2.0 * P[static_cast<std::size_t>(i)].area;
-      res.excitation(j) = fkj + force(phi7, qh.col(2), j);
+      res.excitation(j) = fkj + force(phi7, qh.col(4), j);
     }
   }
   return res;
@@ -357,7 +543,7 @@ HeadSeaResponse head_sea_response_rankine(const StripModel& m, const PanelMesh& 
   const FreeSurfaceGrid fs = make_free_surface_grid(m, o, U == 0.0);
   const RankineResult s = rankine_solve(m, hull, fs, o, r.omega_e, U, r.wave_number, water);
   const Eigen::Vector2cd eta = solve_heave_pitch(m, water, 0.0, r.omega_e, s.coefficients.added_mass,
-                                                 s.coefficients.damping, s.excitation);
+                                                 s.coefficients.damping, s.excitation, s.restoring);
   r.heave = eta(0);
   r.pitch = eta(1);
   if (!std::isfinite(std::abs(r.heave)) || !std::isfinite(std::abs(r.pitch)))

@@ -31,6 +31,7 @@
 // absorbs the waves leaving the domain; at zero speed the beach runs round the whole edge and
 // alone makes the waves outgoing (the zero-speed check against panel_motions.hpp).
 #include <Eigen/Core>
+#include <array>
 #include <vector>
 
 #include "propwave/seakeeping/panel_motions.hpp"
@@ -49,6 +50,19 @@ struct RankineOptions {
   // integral dropped, as STF); 'pressure', the linear pressure -rho (i omega - U d/dx) phi
   // integrated as it stands, d/dx on the hull by hull_x_derivative (no theorem, no term dropped).
   enum class Forces { tuck, pressure } forces = Forces::tuck;
+  // The steady flow the hull's conditions are linearised about. 'uniform': the stream -U x
+  // (Neumann-Kelvin; m_3 = 0, m_5 = U n_3). 'double_body': the stream round the hull and its
+  // mirror image in the calm surface (double_body_flow below), whose velocity W enters the
+  // m-terms of the body condition (Ogilvie & Tuck 1969: (m_1, m_2, m_3) = -(n . grad) W,
+  // (m_4, m_5, m_6) = -(n . grad)(r x W)), the forces (Tuck's theorem with the same m_j, or
+  // the pressure -rho (i omega + W . grad) phi) and, through its pressure
+  // -rho/2 (|W|^2 - U^2), the restoring. The free-surface condition stays the uniform
+  // stream's: this is the double body's effect on the hull alone, not the full double-body
+  // linearisation of Nakos & Sclavounos (its free-surface terms are not built).
+  enum class SteadyFlow { uniform, double_body } steady_flow = SteadyFlow::uniform;
+  // With the double body: whether its pressure enters the restoring (RankineResult::restoring);
+  // off, only the m-terms act (a diagnostic that separates the two).
+  bool steady_restoring = false;
 };
 
 // The free surface outside the waterline (y >= 0): columns between x boundaries (the hull's
@@ -73,9 +87,52 @@ struct HullXDerivative {
 };
 HullXDerivative hull_x_derivative(const PanelMesh& hull);
 
+// The same fit as one operator per direction k = x, y, z for any field on the hull panels:
+// the tangential gradient (grad_s f)_k = sum over images of parity * T[image][k] f + c[k] q.
+// Images: 0 the panels themselves, 1 their mirrors in the centre plane (y -> -y), and with
+// 'surface_images' (the double body, whose surface continues through z = 0) 2 their mirrors in
+// the calm surface (z -> -z) and 3 both. The parity of a field under y -> -y (+1 symmetric,
+// -1 antisymmetric, as n_y and W_y are) and under z -> -z (n_z, W_z odd on the double body)
+// weighs each image; q is the field's normal derivative (nullptr when it is unknown: then the
+// offsets' small normal parts stay in the fit). grad f = grad_s f + n q. With surface_images,
+// slivers (under 1e-3 of the median panel area) are neither fitted (their gradient is 0) nor
+// used in the other panels' fits.
+struct HullGradient {
+  std::array<std::array<Eigen::MatrixXd, 3>, 4> T;
+  std::array<Eigen::VectorXd, 3> c;
+  bool surface_images = false;
+  Eigen::VectorXd tangential(int k, const Eigen::VectorXd& f, int parity_y, int parity_z,
+                             const Eigen::VectorXd* q = nullptr) const;
+};
+HullGradient hull_gradient(const PanelMesh& hull, bool surface_images = false);
+
+// The double-body flow at speed U: the hull and its image in z = 0 (and both in the centre
+// plane) in the stream -U x, Rankine sources, the same panels and integral equation as the
+// unsteady problem; on each panel its velocity W (the stream included; W . n = 0), (n . grad) W
+// from W's tangential gradient and the hull's curvature (for an irrotational W with W . n = 0:
+// (n . grad) W = -S W - (div_s W) n, S_ab = d_a n_b the surface gradient of the normal, and
+// d2 Phi / dn2 = -div_s W by Laplace's equation), the m-terms of heave and pitch (pitch bow down
+// about the point at height zg: m_5 = -(n . grad)(z' W_x - x W_z)) and the pressure
+// -rho/2 (|W|^2 - U^2) with its gradient.
+struct DoubleBodyFlow {
+  Eigen::MatrixXd velocity;            // n x 3
+  Eigen::MatrixXd normal_derivative;   // n x 3, (n . grad) W
+  Eigen::MatrixXd m;                   // n x 2, m_3 and m_5 (dimensional: they include U)
+  Eigen::VectorXd pressure;            // Pa
+  Eigen::MatrixXd pressure_gradient;   // n x 3, Pa/m
+};
+// 'gradient' from hull_gradient(hull, true).
+DoubleBodyFlow double_body_flow(const PanelMesh& hull, const HullGradient& gradient, double speed_mps, double zg,
+                                double rho);
+
 struct RankineResult {
   RadiationCoefficients coefficients;  // with the forward speed in them, about the CG
   Eigen::Vector2cd excitation;         // heave, pitch per unit wave amplitude
+  // The steady flow's pressure as the hull moves through it, added to the hydrostatic
+  // restoring (zero for the uniform stream): C_jk = int [(xi_k . grad p) n_j + p dn_j^(k)] dS,
+  // xi_3 = e_z, xi_5 = e_y x r' and dn_3^(5) = -n_x (the waterline's change left out, as in
+  // Tuck's theorem).
+  Eigen::Matrix2d restoring = Eigen::Matrix2d::Zero();
 };
 // The forward-speed radiation (heave, pitch) and diffraction problems at one encounter
 // frequency. 'incident_wave_number' k > 0 adds the head wave's diffraction problem.

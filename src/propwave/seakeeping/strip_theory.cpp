@@ -187,7 +187,8 @@ RadiationCoefficients stf_speed_terms(const RadiationCoefficients& c0, double U,
 }
 
 Eigen::Vector2cd solve_heave_pitch(const StripModel& m, const Water& water, double U, double w,
-                                   const Eigen::Matrix2d& A0, const Eigen::Matrix2d& B0, const Eigen::Vector2cd& F) {
+                                   const Eigen::Matrix2d& A0, const Eigen::Matrix2d& B0, const Eigen::Vector2cd& F,
+                                   const Eigen::Matrix2d& extra_restoring) {
   const double g = water.gravity_mps2, rho = water.density_kgpm3;
   const auto& x = m.x;
   std::vector<double> bwl(x.size());
@@ -203,11 +204,11 @@ Eigen::Vector2cd solve_heave_pitch(const StripModel& m, const Water& water, doub
   const RadiationCoefficients c = stf_speed_terms(zero, U, w);
   const Eigen::Matrix2d& A = c.added_mass;
   const Eigen::Matrix2d& B = c.damping;
-  const double A33 = A(0, 0), B33 = B(0, 0), C33 = rho * g * Aw;
-  const double A35 = A(0, 1), B35 = B(0, 1), C35 = -rho * g * xAw;
-  const double A53 = A(1, 0), B53 = B(1, 0), C53 = -rho * g * xAw;
+  const double A33 = A(0, 0), B33 = B(0, 0), C33 = rho * g * Aw + extra_restoring(0, 0);
+  const double A35 = A(0, 1), B35 = B(0, 1), C35 = -rho * g * xAw + extra_restoring(0, 1);
+  const double A53 = A(1, 0), B53 = B(1, 0), C53 = -rho * g * xAw + extra_restoring(1, 0);
   const double A55 = A(1, 1), B55 = B(1, 1);
-  const double C55 = rho * g * xxAw + rho * g * m.volume_m3 * (-m.zg_minus_zb_m);
+  const double C55 = rho * g * xxAw + rho * g * m.volume_m3 * (-m.zg_minus_zb_m) + extra_restoring(1, 1);
   Eigen::Matrix2cd Z;
   Z << -w2 * (mass + A33) + I * w * B33 + C33, -w2 * A35 + I * w * B35 + C35,
        -w2 * A53 + I * w * B53 + C53, -w2 * (I55 + A55) + I * w * B55 + C55;

@@ -117,10 +117,12 @@ RadiationCoefficients stf_speed_terms(const RadiationCoefficients& zero_speed, d
 // damping B0 at omega_e (index 0 heave, 1 pitch; heave-pitch terms about the CG) with STF's
 // (1970) speed terms (transom terms left out), the model's mass, inertia and restoring
 // (waterplane by the stations' trapezoidal rule), and the excitation F per unit wave
-// amplitude. Returns (heave, pitch) complex amplitudes.
+// amplitude. Returns (heave, pitch) complex amplitudes. 'extra_restoring' is added to the
+// hydrostatic restoring (the Rankine method's steady-flow terms, rankine.hpp).
 Eigen::Vector2cd solve_heave_pitch(const StripModel& model, const Water& water, double speed_mps,
                                    double omega_e, const Eigen::Matrix2d& A0, const Eigen::Matrix2d& B0,
-                                   const Eigen::Vector2cd& F);
+                                   const Eigen::Vector2cd& F,
+                                   const Eigen::Matrix2d& extra_restoring = Eigen::Matrix2d::Zero());
 // method.md's amplitudes and lags from the complex amplitudes (pitch_amp = |pitch| / k).
 MotionRao head_sea_rao(double lambda_over_L, std::complex<double> heave, std::complex<double> pitch,
                        double wave_number);
