@@ -753,6 +753,24 @@ TEST(Cli, RaoWithTheRankineFreeSurface) {
   ASSERT_EQ(r.rc, 0) << r.err;
   EXPECT_NE(r.out.find("lambda_L,omega_e,heave_amp"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\n1.15,4.36"), std::string::npos) << r.out;
+  // The hull's conditions about the double body reach the solver: heave 1.193 against 1.154
+  // (docs/validation.md section 4).
+  const auto db = run_cli("rao '" + (example_dir() / "strip_theory.toml").string() +
+                              "' --set motions.source=panel --set panel.free_surface=rankine"
+                              " --set panel.rankine_steady_flow=double_body --lambda-over-L 1.15 --format csv -q",
+                          d);
+  ASSERT_EQ(db.rc, 0) << db.err;
+  auto heave = [](const std::string& out) {
+    const auto at = out.find("\n1.15,");
+    if (at == std::string::npos) return 0.0;
+    std::stringstream row(out.substr(at + 1));
+    std::string cell;
+    for (int c = 0; c < 3 && std::getline(row, cell, ','); ++c) {
+    }
+    return std::stod(cell);
+  };
+  EXPECT_NEAR(heave(r.out), 1.154, 0.005) << r.out;
+  EXPECT_NEAR(heave(db.out), 1.193, 0.005) << db.out;
 }
 
 TEST(CliBadInput, PanelFreeSurfaceUnknown) {
@@ -764,6 +782,14 @@ TEST(CliBadInput, PanelFreeSurfaceUnknown) {
                     "' --set motions.source=panel --set panel.free_surface=rankine --set panel.rankine_forces=bernoulli"
                     " --lambda-over-L 1.0",
                 {"panel.rankine_forces", "bernoulli", "\"pressure\""}, d);
+  expect_exit_2("rao '" + (example_dir() / "strip_theory.toml").string() +
+                    "' --set motions.source=panel --set panel.free_surface=rankine --set panel.rankine_steady_flow=potential"
+                    " --lambda-over-L 1.0",
+                {"panel.rankine_steady_flow", "potential", "\"double_body\""}, d);
+  expect_exit_2("rao '" + (example_dir() / "strip_theory.toml").string() +
+                    "' --set motions.source=panel --set panel.free_surface=rankine --set panel.rankine_steady_restoring=1"
+                    " --lambda-over-L 1.0",
+                {"panel.rankine_steady_restoring"}, d);
 }
 
 // propwave wake: a field u_x/V = 0.8 + 0.1 cos(2 theta - 0.5) + 0.05 cos(5 theta) sampled every
