@@ -28,6 +28,15 @@ python3 tools/plot_strip_variants.py docs/results/kcs_rao_strip_theory.csv docs/
 $B rao examples/kcs_kp505/strip_theory.toml --set motions.source=panel --lambda-over-L 0.5:2.0:0.05 --format csv > docs/results/kcs_rao_panel.csv
 # the forward-speed Rankine free surface (about 20 s a wave length on two cores)
 $B rao examples/kcs_kp505/strip_theory.toml --set motions.source=panel --set panel.free_surface=rankine --lambda-over-L 0.7:2.0:0.1 --format csv -q > docs/results/kcs_rao_rankine.csv
+# and with the hull's conditions about the double-body flow (its m-terms; and its pressure's restoring)
+$B rao examples/kcs_kp505/strip_theory.toml --set motions.source=panel --set panel.free_surface=rankine \
+    --set panel.rankine_steady_flow=double_body --lambda-over-L 0.7:2.0:0.1 --format csv -q > docs/results/kcs_rao_rankine_double_body.csv
+$B rao examples/kcs_kp505/strip_theory.toml --set motions.source=panel --set panel.free_surface=rankine \
+    --set panel.rankine_steady_flow=double_body --set panel.rankine_steady_restoring=true --lambda-over-L 0.7:2.0:0.1 \
+    --format csv -q > docs/results/kcs_rao_rankine_double_body_restoring.csv
+python3 tools/plot_rankine_variants.py docs/results/kcs_rao_strip_theory.csv docs/results/kcs_rao_rankine.csv \
+    docs/results/kcs_rao_rankine_double_body.csv docs/results/kcs_rao_rankine_double_body_restoring.csv \
+    examples/kcs_kp505/motions_source_aqwa.csv docs/figures/st_rankine_steady_flow.png
 $B rao examples/kcs_kp505/strip_theory.toml --set motions.source=panel --set panel.diffraction_frequency=wave --lambda-over-L 0.5:2.0:0.05 --format csv > docs/results/kcs_rao_panel_wave.csv
 $B radiation examples/kcs_kp505/strip_theory.toml --set motions.source=panel --omega 3:8:0.1 --format csv > docs/results/kcs_radiation_panel.csv
 $B radiation examples/kcs_kp505/strip_theory.toml --set motions.source=panel --set panel.remove_irregular_frequencies=false --omega 3:8:0.1 --format csv > docs/results/kcs_radiation_panel_nolid.csv
