@@ -753,7 +753,7 @@ TEST(Cli, RaoWithTheRankineFreeSurface) {
   ASSERT_EQ(r.rc, 0) << r.err;
   EXPECT_NE(r.out.find("lambda_L,omega_e,heave_amp"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\n1.15,4.36"), std::string::npos) << r.out;
-  // The hull's conditions about the double body reach the solver: heave 1.193 against 1.154
+  // The hull's conditions about the double body reach the solver: heave 1.123 against 1.154
   // (docs/validation.md section 4).
   const auto db = run_cli("rao '" + (example_dir() / "strip_theory.toml").string() +
                               "' --set motions.source=panel --set panel.free_surface=rankine"
@@ -770,7 +770,7 @@ TEST(Cli, RaoWithTheRankineFreeSurface) {
     return std::stod(cell);
   };
   EXPECT_NEAR(heave(r.out), 1.154, 0.005) << r.out;
-  EXPECT_NEAR(heave(db.out), 1.193, 0.005) << db.out;
+  EXPECT_NEAR(heave(db.out), 1.123, 0.005) << db.out;
 }
 
 TEST(CliBadInput, PanelFreeSurfaceUnknown) {

@@ -487,11 +487,14 @@ RankineResult rankine_solve(const StripModel& m, const PanelMesh& hull, const Fr
   qh.leftCols(2) = nj.cast<cd>();
   qh.middleCols(2, 2) = Mh.cast<cd>();
   const double w0 = std::sqrt(g * k);
+  // The incident wave phi_0 = (g / omega0) e^{kz + ikx} and its pressure on the hull,
+  // -rho (i omega + W . grad) phi_0: -i rho g e^{kz + ikx} in the stream (omega - k U = omega0).
   Eigen::VectorXcd fk(nh);
   for (Eigen::Index i = 0; i < nh; ++i) {
     const auto& p = P[static_cast<std::size_t>(i)];
     const cd e = std::exp(k * p.centroid.z() + I * k * p.centroid.x());
     fk(i) = e;
+    if (double_body && diffraction) fk(i) = e * (I * w + I * k * Wh(i, 0) + k * Wh(i, 2)) / (I * w0);
     if (diffraction) qh(i, 4) = -w0 * e * (p.normal.z() + I * p.normal.x());
   }
   const Eigen::MatrixXcd rhs = -S.leftCols(nh).cast<cd>() * qh;

@@ -55,7 +55,8 @@ struct RankineOptions {
   // mirror image in the calm surface (double_body_flow below), whose velocity W enters the
   // m-terms of the body condition (Ogilvie & Tuck 1969: (m_1, m_2, m_3) = -(n . grad) W,
   // (m_4, m_5, m_6) = -(n . grad)(r x W)), the forces (Tuck's theorem with the same m_j, or
-  // the pressure -rho (i omega + W . grad) phi) and, through its pressure
+  // the pressure -rho (i omega + W . grad) phi; the incident wave's pressure on the hull
+  // -rho (i omega + W . grad) phi_0 too) and, through its pressure
   // -rho/2 (|W|^2 - U^2), the restoring. The free-surface condition stays the uniform
   // stream's: this is the double body's effect on the hull alone, not the full double-body
   // linearisation of Nakos & Sclavounos (its free-surface terms are not built).
