@@ -28,6 +28,28 @@ TEST(HarmonicFit, RecoversMeanAmplitudesAndLagsOfTwoRates) {
   EXPECT_NEAR(window_mean(t, y, w), 0.257, 2e-5);  // blade-rate residue over non-whole periods
 }
 
+// A constant history has no component at any rate: amplitude and phase exactly 0, not the
+// fit's rounding (about 4e-17 of the value with an arbitrary phase, which the summaries used
+// to print); a component of 1e-9, 4.5 times the floor here, is kept.
+TEST(HarmonicFit, AConstantHistoryHasNoComponents) {
+  const double we = 4.8, wb = two_pi * 5 * 11.8;
+  std::vector<double> t, y, z;
+  for (int i = 0; i <= 5000; ++i) {
+    t.push_back(i * 4 * two_pi / we / 5000);
+    y.push_back(0.2239004516);
+    z.push_back(0.2239004516 + 1e-9 * std::sin(we * t.back() - 0.3));
+  }
+  const AnalysisWindow w{two_pi / we, 4 * two_pi / we};
+  const HarmonicFit f = fit_harmonics(t, y, w, {we, 2 * we, wb});
+  for (const auto& c : f.components) {
+    EXPECT_EQ(c.amplitude, 0.0);
+    EXPECT_EQ(c.phase_lag, 0.0);
+  }
+  const HarmonicFit g = fit_harmonics(t, z, w, {we});
+  EXPECT_NEAR(g.components[0].amplitude, 1e-9, 1e-12);
+  EXPECT_NEAR(g.components[0].phase_lag, 0.3, 1e-3);
+}
+
 TEST(WindowMean, IsExactForWholePeriods) {
   std::vector<double> t, y;
   for (int i = 0; i <= 4000; ++i) {

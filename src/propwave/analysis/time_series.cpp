@@ -59,6 +59,9 @@ HarmonicFit fit_harmonics(const std::vector<double>& t, const std::vector<double
     b(r) = y[idx[static_cast<std::size_t>(r)]];
   }
   const Eigen::VectorXd x = A.colPivHouseholderQr().solve(b);
+  // Below this the amplitude is the fit's rounding of a component that is not there, and its
+  // phase is meaningless (time_series.hpp).
+  const double floor = harmonic_rounding_floor * b.cwiseAbs().maxCoeff();
   HarmonicFit fit;
   fit.mean = x(0);
   fit.rms_residual = std::sqrt((A * x - b).squaredNorm() / static_cast<double>(b.size()));
@@ -70,6 +73,7 @@ HarmonicFit fit_harmonics(const std::vector<double>& t, const std::vector<double
       const double bs = x(col), ac = x(col + 1);  // y ~ bs sin + ac cos = A sin(wt - phi)
       c.amplitude = std::hypot(bs, ac);
       c.phase_lag = std::atan2(-ac, bs);
+      if (c.amplitude <= floor) c = HarmonicComponent{omegas[k], 0.0, 0.0};
     }
     fit.components.push_back(c);
   }

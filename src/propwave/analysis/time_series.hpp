@@ -27,6 +27,13 @@ struct HarmonicFit {
   double rms_residual = 0;
 };
 
+// Amplitudes at or under this fraction of the window's largest |y| are the fit's rounding, not a
+// component: they are reported as 0 with phase 0. (A constant history fits 4e-17 of its value
+// at any frequency, with an arbitrary phase; the quasi-steady model's heave-and-pitch thrust,
+// which has no encounter-rate part by symmetry, fits 5e-12. The smallest physical amplitude
+// the docs quote is 8e-8 of its mean.)
+inline constexpr double harmonic_rounding_floor = 1e-9;
+
 // Least-squares fit at the given angular frequencies over the window. Frequencies closer than
 // half the window's resolution (pi / (t_end - t_start)) to an earlier one, or non-positive,
 // are fitted once and reported with the earlier one's values. Throws NumericalError when the
