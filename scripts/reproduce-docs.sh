@@ -34,8 +34,12 @@ $B rao examples/kcs_kp505/strip_theory.toml --set motions.source=panel --set pan
 $B rao examples/kcs_kp505/strip_theory.toml --set motions.source=panel --set panel.free_surface=rankine \
     --set panel.rankine_steady_flow=double_body --set panel.rankine_steady_restoring=true --lambda-over-L 0.7:2.0:0.1 \
     --format csv -q > docs/results/kcs_rao_rankine_double_body_restoring.csv
+$B rao examples/kcs_kp505/strip_theory.toml --set motions.source=panel --set panel.free_surface=rankine \
+    --set panel.rankine_steady_flow=double_body_free_surface --lambda-over-L 0.7:2.0:0.1 --format csv -q \
+    > docs/results/kcs_rao_rankine_double_body_free_surface.csv
 python3 tools/plot_rankine_variants.py docs/results/kcs_rao_strip_theory.csv docs/results/kcs_rao_rankine.csv \
     docs/results/kcs_rao_rankine_double_body.csv docs/results/kcs_rao_rankine_double_body_restoring.csv \
+    docs/results/kcs_rao_rankine_double_body_free_surface.csv \
     examples/kcs_kp505/motions_source_aqwa.csv docs/figures/st_rankine_steady_flow.png
 $B rao examples/kcs_kp505/strip_theory.toml --set motions.source=panel --set panel.diffraction_frequency=wave --lambda-over-L 0.5:2.0:0.05 --format csv > docs/results/kcs_rao_panel_wave.csv
 $B radiation examples/kcs_kp505/strip_theory.toml --set motions.source=panel --omega 3:8:0.1 --format csv > docs/results/kcs_radiation_panel.csv

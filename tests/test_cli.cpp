@@ -785,7 +785,7 @@ TEST(CliBadInput, PanelFreeSurfaceUnknown) {
   expect_exit_2("rao '" + (example_dir() / "strip_theory.toml").string() +
                     "' --set motions.source=panel --set panel.free_surface=rankine --set panel.rankine_steady_flow=potential"
                     " --lambda-over-L 1.0",
-                {"panel.rankine_steady_flow", "potential", "\"double_body\""}, d);
+                {"panel.rankine_steady_flow", "potential", "\"double_body\"", "\"double_body_free_surface\""}, d);
   expect_exit_2("rao '" + (example_dir() / "strip_theory.toml").string() +
                     "' --set motions.source=panel --set panel.free_surface=rankine --set panel.rankine_steady_restoring=1"
                     " --lambda-over-L 1.0",

@@ -275,3 +275,31 @@ TEST(RankinePanel, DoubleBodyOnTheKcsConvergesWithTheGirthPanels) {
   }
   EXPECT_GT(d12.damping(0, 1), 1.05 * u.damping(0, 1));
 }
+
+// The double body's free-surface condition (double_body_free_surface) converges with the
+// free-surface panels once its y-derivatives are taken upwind against the steady flow
+// (measured on the default grid, lambda/L 1.15: B33 4939 / 4867 / 4992, B35 5142 / 5498 / 5099,
+// B55 14339 / 13766 / 13935 with panels 0.025 / 0.0167 / 0.0125 Lpp; centred, B35 fell to 1247 at
+// 0.0125). Here a coarse hull (8 girth panels) keeps it quick: panels 0.0333 / 0.025 Lpp give
+// A33 1896 / 1910, A55 7429 / 7479, B33 4882 / 4916, B55 13611 / 13561, B35 5119 / 4907 (the
+// slowest, 5651 at 0.05), and the free surface's terms take B35 from the hull-only 6084.
+TEST(RankinePanel, DoubleBodyFreeSurfaceConvergesWithThePanels) {
+  const Water water = fresh_water(15.0);
+  const PanelMesh hull = make_panel_mesh(kcs_model(), 8, false);
+  auto solve = [&](double dx, RankineOptions::SteadyFlow sf) {
+    RankineOptions o;
+    o.dx_L = dx;
+    o.steady_flow = sf;
+    return rankine_solve(kcs_model(), hull, make_free_surface_grid(kcs_model(), o, false), o, omega_115, 2.196, 0.0, water)
+        .coefficients;
+  };
+  const auto a = solve(0.0333, RankineOptions::SteadyFlow::double_body_free_surface);
+  const auto b = solve(0.025, RankineOptions::SteadyFlow::double_body_free_surface);
+  const auto h = solve(0.025, RankineOptions::SteadyFlow::double_body);
+  EXPECT_NEAR(b.added_mass(0, 0), a.added_mass(0, 0), 0.03 * a.added_mass(0, 0));
+  EXPECT_NEAR(b.added_mass(1, 1), a.added_mass(1, 1), 0.03 * a.added_mass(1, 1));
+  EXPECT_NEAR(b.damping(0, 0), a.damping(0, 0), 0.03 * a.damping(0, 0));
+  EXPECT_NEAR(b.damping(1, 1), a.damping(1, 1), 0.03 * a.damping(1, 1));
+  EXPECT_NEAR(b.damping(0, 1), a.damping(0, 1), 0.07 * a.damping(0, 1));
+  EXPECT_LT(b.damping(0, 1), 0.9 * h.damping(0, 1));
+}

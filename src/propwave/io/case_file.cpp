@@ -256,8 +256,10 @@ std::shared_ptr<const PanelSetup> make_panel(const std::shared_ptr<const StripSe
     r.downstream_L = t->number_in("rankine_downstream_L", r.downstream_L, 0.1, 5.0, "the free surface behind the stern in Lpp, 0.1 to 5");
     if (t->choice("rankine_forces", {"tuck", "pressure"}, std::string("tuck")) == "pressure")
       r.forces = RankineOptions::Forces::pressure;
-    if (t->choice("rankine_steady_flow", {"uniform", "double_body"}, std::string("uniform")) == "double_body")
-      r.steady_flow = RankineOptions::SteadyFlow::double_body;
+    const std::string steady =
+        t->choice("rankine_steady_flow", {"uniform", "double_body", "double_body_free_surface"}, std::string("uniform"));
+    if (steady == "double_body") r.steady_flow = RankineOptions::SteadyFlow::double_body;
+    if (steady == "double_body_free_surface") r.steady_flow = RankineOptions::SteadyFlow::double_body_free_surface;
     r.steady_restoring = t->bool_or("rankine_steady_restoring", false);
     t->finish();
   }
@@ -437,7 +439,10 @@ nlohmann::json resolved_inputs(const StudyConfig& cfg) {
                                        {"downstream_L", r.downstream_L}, {"beach_fraction", r.beach_fraction},
                                        {"beach_strength", r.beach_strength},
                                        {"forces", r.forces == RankineOptions::Forces::pressure ? "pressure" : "tuck"},
-                                       {"steady_flow", r.steady_flow == RankineOptions::SteadyFlow::double_body ? "double_body" : "uniform"},
+                                       {"steady_flow", r.steady_flow == RankineOptions::SteadyFlow::double_body_free_surface
+                                                           ? "double_body_free_surface"
+                                                       : r.steady_flow == RankineOptions::SteadyFlow::double_body ? "double_body"
+                                                                                                                 : "uniform"},
                                        {"steady_restoring", r.steady_restoring}};
     }
   }

@@ -448,6 +448,75 @@ RankineResult rankine_solve(const StripModel& m, const PanelMesh& hull, const Fr
     for (Eigen::Index i = 0; i < nf; ++i) t.emplace_back(i, i, lam(i) * lam(i) / g);
     Lf.setFromTriplets(t.begin(), t.end());
   }
+  // The double body's free surface (SteadyFlow::double_body_free_surface): its steady potential
+  // from the same panels and integral equation with the calm surface as a rigid wall
+  // (dphi/dn = U n_x on the hull, 0 on the free surface), differenced on the free-surface grid
+  // as the unsteady potential is; then L - L_U, the double body's terms less the stream's, is
+  // added to the operator, and the incident wave's share of them to the diffraction problem.
+  const bool double_body_surface = o.steady_flow == RankineOptions::SteadyFlow::double_body_free_surface && U > 0;
+  Eigen::VectorXd sWx = Eigen::VectorXd::Constant(nf, -U), sax = Eigen::VectorXd::Zero(nf), spzz = Eigen::VectorXd::Zero(nf);
+  if (double_body_surface) {
+    Eigen::VectorXd qd = Eigen::VectorXd::Zero(n);
+    for (Eigen::Index i = 0; i < nh; ++i) qd(i) = U * P[static_cast<std::size_t>(i)].normal.x();
+    Eigen::MatrixXd Ad = -D;
+    Ad.diagonal().array() += two_pi;
+    const Eigen::VectorXd phd = Ad.partialPivLu().solve(-S * qd).tail(nf);
+    if (!phd.allFinite()) throw NumericalError("rankine: non-finite double-body potential on the free surface");
+    // d/dy of the steady potential: three rows, centred where they can be.
+    auto y_stencils = [&](const Eigen::VectorXd* upwind, std::vector<Eigen::Triplet<double>>& ty,
+                          std::vector<Eigen::Triplet<double>>& tyy) {
+    for (int c = 0; c < C; ++c)
+      for (int r = 0; r < R; ++r) {
+        const Eigen::Index i = idx(c, r);
+        int r0 = std::clamp(r - 1, 0, R - 3);
+        // Upwind across the rows, against the steady flow's W_y (from the side it comes from).
+        if (upwind) r0 = (*upwind)(i) > 0 ? std::clamp(r - 2, 0, R - 3) : std::clamp(r, 0, R - 3);
+        std::vector<double> yn(3);
+        for (int a = 0; a < 3; ++a) yn[static_cast<std::size_t>(a)] = fs.panels[static_cast<std::size_t>(idx(c, r0 + a))].centroid.y();
+        const auto wy = fornberg(fs.panels[static_cast<std::size_t>(i)].centroid.y(), yn);
+        for (int a = 0; a < 3; ++a) {
+          ty.emplace_back(i, idx(c, r0 + a), wy[static_cast<std::size_t>(a)][1]);
+          tyy.emplace_back(i, idx(c, r0 + a), wy[static_cast<std::size_t>(a)][2]);
+        }
+      }
+    };
+    std::vector<Eigen::Triplet<double>> ty0, tyy0;
+    y_stencils(nullptr, ty0, tyy0);
+    Eigen::SparseMatrix<double> Dy0(nf, nf), Dyy0(nf, nf);
+    Dy0.setFromTriplets(ty0.begin(), ty0.end());
+    Dyy0.setFromTriplets(tyy0.begin(), tyy0.end());
+    const Eigen::VectorXd px = Dx * phd, py = Dy0 * phd, pxx = Dxx * phd, pyy = Dyy0 * phd, pxy = Dy0 * (Dx * phd);
+    // The unsteady potential's y-derivatives upwind against W_y (centred, they do not converge
+    // with the panels: B35 5230 / 5415 / 1247 kg m/s at 0.025 / 0.0167 / 0.0125 Lpp).
+    const Eigen::VectorXd wy_up = py;
+    std::vector<Eigen::Triplet<double>> ty, tyy;
+    y_stencils(&wy_up, ty, tyy);
+    Eigen::SparseMatrix<double> Dy(nf, nf), Dyy(nf, nf);
+    Dy.setFromTriplets(ty.begin(), ty.end());
+    Dyy.setFromTriplets(tyy.begin(), tyy.end());
+    const Eigen::SparseMatrix<double> Dxy = Dy * Dx;
+    const Eigen::VectorXd Wx = px.array() - U, Wy = py;
+    sWx = Wx;
+    sax = Wx.cwiseProduct(pxx) + Wy.cwiseProduct(pxy);
+    const Eigen::VectorXd say = Wx.cwiseProduct(pxy) + Wy.cwiseProduct(pyy);
+    spzz = -(pxx + pyy);
+    // (L - L_U) = (1/g) [-Phi_zz lam + (2 lam (W_x + U) + 2 a_x - Phi_zz W_x) Dx
+    //   + (2 lam W_y + 2 a_y - Phi_zz W_y) Dy + (W_x^2 - U^2) Dxx + 2 W_x W_y Dxy + W_y^2 Dyy].
+    const Eigen::ArrayXcd l = lam.array();
+    const Eigen::VectorXcd c0 = (-spzz.array() * l / g).matrix();
+    const Eigen::VectorXcd cx = ((2.0 * l * (Wx.array() + U) + 2.0 * sax.array() - spzz.array() * Wx.array()) / g).matrix();
+    const Eigen::VectorXcd cy = ((2.0 * l * Wy.array() + 2.0 * say.array() - spzz.array() * Wy.array()) / g).matrix();
+    const Eigen::VectorXd cxx = (Wx.array().square() - U * U) / g, cxy = 2.0 * Wx.array() * Wy.array() / g,
+                          cyy = Wy.array().square() / g;
+    Eigen::SparseMatrix<cd> Id(nf, nf);
+    Id.setIdentity();
+    Lf += c0.asDiagonal() * Id;
+    Lf += cx.asDiagonal() * Dx.cast<cd>();
+    Lf += cy.asDiagonal() * Dy.cast<cd>();
+    Lf += (cxx.asDiagonal() * Dxx).cast<cd>();
+    Lf += (cxy.asDiagonal() * Dxy).cast<cd>();
+    Lf += (cyy.asDiagonal() * Dyy).cast<cd>();
+  }
   Eigen::MatrixXcd A = (-D).cast<cd>();
   A.diagonal().array() += two_pi;
   A.rightCols(nf) += S.rightCols(nf).cast<cd>() * Lf;
@@ -456,7 +525,7 @@ RankineResult rankine_solve(const StripModel& m, const PanelMesh& hull, const Fr
   // d phi_k / dn = i omega n_k + M_k (uniform stream: W = -U x, M_3 = 0, M_5 = U n_3).
   const Eigen::MatrixXd nj = mode_normals(hull, m.zg_m);
   const bool pressure = o.forces == RankineOptions::Forces::pressure;
-  const bool double_body = o.steady_flow == RankineOptions::SteadyFlow::double_body && U > 0;
+  const bool double_body = o.steady_flow != RankineOptions::SteadyFlow::uniform && U > 0;
   const HullGradient grad = pressure ? hull_gradient(hull) : HullGradient{};
   Eigen::MatrixXd Wh = Eigen::MatrixXd::Zero(nh, 3), Mh(nh, 2);
   Wh.col(0).setConstant(-U);
@@ -497,7 +566,20 @@ RankineResult rankine_solve(const StripModel& m, const PanelMesh& hull, const Fr
     if (double_body && diffraction) fk(i) = e * (I * w + I * k * Wh(i, 0) + k * Wh(i, 2)) / (I * w0);
     if (diffraction) qh(i, 4) = -w0 * e * (p.normal.z() + I * p.normal.x());
   }
-  const Eigen::MatrixXcd rhs = -S.leftCols(nh).cast<cd>() * qh;
+  Eigen::MatrixXcd rhs = -S.leftCols(nh).cast<cd>() * qh;
+  // The double body's free surface: phi_0 satisfies the stream's condition, not this one, so the
+  // diffraction potential's carries the difference, dphi_7/dn += (1/g) (L - L_U) phi_0 on z = 0:
+  // [(2 lam (W_x + U) + 2 a_x - Phi_zz W_x) i k - (W_x^2 - U^2) k^2 - Phi_zz lam] phi_0 / g.
+  if (double_body_surface && diffraction) {
+    Eigen::VectorXcd forcing(nf);
+    for (Eigen::Index i = 0; i < nf; ++i) {
+      const cd phi0 = g / w0 * std::exp(I * k * fs.panels[static_cast<std::size_t>(i)].centroid.x());
+      const double Wx = sWx(i);
+      forcing(i) = ((2.0 * lam(i) * (Wx + U) + 2.0 * sax(i) - spzz(i) * Wx) * (I * k) - (Wx * Wx - U * U) * k * k - spzz(i) * lam(i)) *
+                   phi0 / g;
+    }
+    rhs.col(4) -= S.rightCols(nf).cast<cd>() * forcing;
+  }
   const Eigen::MatrixXcd sol = A.partialPivLu().solve(rhs);
   if (!sol.allFinite()) throw NumericalError("rankine: non-finite potentials at omega_e = " + std::to_string(w));
 

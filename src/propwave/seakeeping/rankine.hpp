@@ -60,7 +60,13 @@ struct RankineOptions {
   // -rho/2 (|W|^2 - U^2), the restoring. The free-surface condition stays the uniform
   // stream's: this is the double body's effect on the hull alone, not the full double-body
   // linearisation of Nakos & Sclavounos (its free-surface terms are not built).
-  enum class SteadyFlow { uniform, double_body } steady_flow = SteadyFlow::uniform;
+  // 'double_body_free_surface': the same and the double body's free-surface condition (Nakos &
+  // Sclavounos 1990; W horizontal on z = 0, Phi_zz = -(W_x,x + W_y,y)):
+  //   (i omega)^2 phi + 2 i omega W . grad phi + W_i W_j phi_ij + 2 (W . grad W) . grad phi
+  //     - Phi_zz (i omega phi + W . grad phi) + g phi_z = 0,
+  // the stream's (i omega - U d/dx)^2 phi + g phi_z = 0 where W = -U x; the steady potential
+  // on the free surface from the same panels with the calm surface as a wall (rankine.cpp).
+  enum class SteadyFlow { uniform, double_body, double_body_free_surface } steady_flow = SteadyFlow::uniform;
   // With the double body: whether its pressure enters the restoring (RankineResult::restoring);
   // off, only the m-terms act (a diagnostic that separates the two).
   bool steady_restoring = false;
