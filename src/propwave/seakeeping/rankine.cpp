@@ -401,6 +401,29 @@ RankineResult rankine_solve(const StripModel& m, const PanelMesh& hull, const Fr
   // rows corrected for their slope by d/dy across them.
   const int R = fs.rows, C = fs.columns;
   auto idx = [R](int c, int r) { return static_cast<Eigen::Index>(c) * R + r; };
+  // d/dy and d2/dy2 across three rows, centred where they can be, or upwind against a steady
+  // W_y (from the side it comes from).
+  auto y_stencils = [&](const Eigen::VectorXd* upwind) {
+    std::array<Eigen::SparseMatrix<double>, 2> out{Eigen::SparseMatrix<double>(nf, nf), Eigen::SparseMatrix<double>(nf, nf)};
+    std::vector<Eigen::Triplet<double>> ty, tyy;
+    for (int c = 0; c < C; ++c)
+      for (int r = 0; r < R; ++r) {
+        const Eigen::Index i = idx(c, r);
+        int r0 = std::clamp(r - 1, 0, R - 3);
+        if (upwind) r0 = (*upwind)(i) > 0 ? std::clamp(r - 2, 0, R - 3) : std::clamp(r, 0, R - 3);
+        std::vector<double> yn(3);
+        for (int a = 0; a < 3; ++a) yn[static_cast<std::size_t>(a)] = fs.panels[static_cast<std::size_t>(idx(c, r0 + a))].centroid.y();
+        const auto wy = fornberg(fs.panels[static_cast<std::size_t>(i)].centroid.y(), yn);
+        for (int a = 0; a < 3; ++a) {
+          ty.emplace_back(i, idx(c, r0 + a), wy[static_cast<std::size_t>(a)][1]);
+          tyy.emplace_back(i, idx(c, r0 + a), wy[static_cast<std::size_t>(a)][2]);
+        }
+      }
+    out[0].setFromTriplets(ty.begin(), ty.end());
+    out[1].setFromTriplets(tyy.begin(), tyy.end());
+    return out;
+  };
+  const auto [Dy0, Dyy0] = y_stencils(nullptr);
   std::vector<Eigen::Triplet<double>> tx, txx;
   for (int c = 0; c < C; ++c)
     for (int r = 0; r < R; ++r) {
@@ -419,18 +442,12 @@ RankineResult rankine_solve(const StripModel& m, const PanelMesh& hull, const Fr
           tx.emplace_back(i, idx(c + a, r), wx[static_cast<std::size_t>(a)][1]);
           txx.emplace_back(i, idx(c + a, r), wx[static_cast<std::size_t>(a)][2]);
         }
-      // Slope correction: - (dy/dx)_row d/dy.
-      const double sl = fs.row_slope[static_cast<std::size_t>(i)];
-      if (sl != 0.0) {
-        const int r0 = std::clamp(r - 1, 0, R - 3);
-        std::vector<double> yn(3);
-        for (int a = 0; a < 3; ++a) yn[static_cast<std::size_t>(a)] = fs.panels[static_cast<std::size_t>(idx(c, r0 + a))].centroid.y();
-        const auto wy = fornberg(fs.panels[static_cast<std::size_t>(i)].centroid.y(), yn);
-        for (int a = 0; a < 3; ++a) tx.emplace_back(i, idx(c, r0 + a), -sl * wy[static_cast<std::size_t>(a)][1]);
-      }
     }
+  // d/dx along the rows, corrected for their slope: - (dy/dx)_row d/dy.
   Eigen::SparseMatrix<double> Dx(nf, nf);
   Dx.setFromTriplets(tx.begin(), tx.end());
+  const Eigen::VectorXd slope = Eigen::Map<const Eigen::VectorXd>(fs.row_slope.data(), nf);
+  Dx -= slope.asDiagonal() * Dy0;
   Eigen::SparseMatrix<double> Dxx(nf, nf);
   Dxx.setFromTriplets(txx.begin(), txx.end());
   Eigen::VectorXcd lam(nf);
@@ -462,38 +479,10 @@ RankineResult rankine_solve(const StripModel& m, const PanelMesh& hull, const Fr
     Ad.diagonal().array() += two_pi;
     const Eigen::VectorXd phd = Ad.partialPivLu().solve(-S * qd).tail(nf);
     if (!phd.allFinite()) throw NumericalError("rankine: non-finite double-body potential on the free surface");
-    // d/dy of the steady potential: three rows, centred where they can be.
-    auto y_stencils = [&](const Eigen::VectorXd* upwind, std::vector<Eigen::Triplet<double>>& ty,
-                          std::vector<Eigen::Triplet<double>>& tyy) {
-    for (int c = 0; c < C; ++c)
-      for (int r = 0; r < R; ++r) {
-        const Eigen::Index i = idx(c, r);
-        int r0 = std::clamp(r - 1, 0, R - 3);
-        // Upwind across the rows, against the steady flow's W_y (from the side it comes from).
-        if (upwind) r0 = (*upwind)(i) > 0 ? std::clamp(r - 2, 0, R - 3) : std::clamp(r, 0, R - 3);
-        std::vector<double> yn(3);
-        for (int a = 0; a < 3; ++a) yn[static_cast<std::size_t>(a)] = fs.panels[static_cast<std::size_t>(idx(c, r0 + a))].centroid.y();
-        const auto wy = fornberg(fs.panels[static_cast<std::size_t>(i)].centroid.y(), yn);
-        for (int a = 0; a < 3; ++a) {
-          ty.emplace_back(i, idx(c, r0 + a), wy[static_cast<std::size_t>(a)][1]);
-          tyy.emplace_back(i, idx(c, r0 + a), wy[static_cast<std::size_t>(a)][2]);
-        }
-      }
-    };
-    std::vector<Eigen::Triplet<double>> ty0, tyy0;
-    y_stencils(nullptr, ty0, tyy0);
-    Eigen::SparseMatrix<double> Dy0(nf, nf), Dyy0(nf, nf);
-    Dy0.setFromTriplets(ty0.begin(), ty0.end());
-    Dyy0.setFromTriplets(tyy0.begin(), tyy0.end());
     const Eigen::VectorXd px = Dx * phd, py = Dy0 * phd, pxx = Dxx * phd, pyy = Dyy0 * phd, pxy = Dy0 * (Dx * phd);
     // The unsteady potential's y-derivatives upwind against W_y (centred, they do not converge
     // with the panels: B35 5230 / 5415 / 1247 kg m/s at 0.025 / 0.0167 / 0.0125 Lpp).
-    const Eigen::VectorXd wy_up = py;
-    std::vector<Eigen::Triplet<double>> ty, tyy;
-    y_stencils(&wy_up, ty, tyy);
-    Eigen::SparseMatrix<double> Dy(nf, nf), Dyy(nf, nf);
-    Dy.setFromTriplets(ty.begin(), ty.end());
-    Dyy.setFromTriplets(tyy.begin(), tyy.end());
+    const auto [Dy, Dyy] = y_stencils(&py);
     const Eigen::SparseMatrix<double> Dxy = Dy * Dx;
     const Eigen::VectorXd Wx = px.array() - U, Wy = py;
     sWx = Wx;
