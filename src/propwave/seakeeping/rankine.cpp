@@ -163,7 +163,7 @@ HullGradient hull_gradient(const PanelMesh& hull, bool surface_images) {
   out.surface_images = surface_images;
   const int images = surface_images ? 4 : 2;
   for (std::size_t k = 0; k < 3; ++k) {
-    for (std::size_t m = 0; m < static_cast<std::size_t>(images); ++m) out.T[m][k] = Eigen::MatrixXd::Zero(N_, N_);
+    for (std::size_t m = 0; m < 4; ++m) out.T[m][k].resize(N_, N_);
     out.c[k] = Eigen::VectorXd::Zero(N_);
   }
   // Slivers (under 1e-3 of the median area, where a station is barely wetted, as the KCS's
@@ -177,6 +177,7 @@ HullGradient hull_gradient(const PanelMesh& hull, bool surface_images) {
     const double median = a[n / 2];
     for (std::size_t i = 0; i < n; ++i) sliver[i] = P[i].area < 1e-3 * median;
   }
+  std::array<std::array<std::vector<Eigen::Triplet<double>>, 3>, 4> entries;
   constexpr std::size_t neighbours = 8;
   struct Candidate {
     double d2;
@@ -235,12 +236,14 @@ HullGradient hull_gradient(const PanelMesh& hull, bool surface_images) {
       const auto jj = static_cast<Eigen::Index>(cand[a].j);
       for (std::size_t dir = 0; dir < 3; ++dir) {
         const double coef = g(0) * t1(static_cast<Eigen::Index>(dir)) + g(1) * t2(static_cast<Eigen::Index>(dir));
-        out.T[cand[a].image][dir](ii, jj) += coef;
-        out.T[0][dir](ii, ii) -= coef;
+        entries[cand[a].image][dir].emplace_back(ii, jj, coef);
+        entries[0][dir].emplace_back(ii, ii, -coef);
         out.c[dir](ii) -= coef * cand[a].d.dot(ni);
       }
     }
   }
+  for (std::size_t m = 0; m < 4; ++m)
+    for (std::size_t dir = 0; dir < 3; ++dir) out.T[m][dir].setFromTriplets(entries[m][dir].begin(), entries[m][dir].end());
   return out;
 }
 
@@ -257,7 +260,7 @@ Eigen::VectorXd HullGradient::tangential(int k, const Eigen::VectorXd& f, int pa
 HullXDerivative hull_x_derivative(const PanelMesh& hull) {
   const HullGradient g = hull_gradient(hull);
   HullXDerivative out;
-  out.G = g.T[0][0] + g.T[1][0];
+  out.G = Eigen::MatrixXd(g.T[0][0] + g.T[1][0]);
   out.h = g.c[0];
   for (std::size_t i = 0; i < hull.panels.size(); ++i) out.h(static_cast<Eigen::Index>(i)) += hull.panels[i].normal.x();
   return out;

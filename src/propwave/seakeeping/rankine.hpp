@@ -31,6 +31,7 @@
 // absorbs the waves leaving the domain; at zero speed the beach runs round the whole edge and
 // alone makes the waves outgoing (the zero-speed check against panel_motions.hpp).
 #include <Eigen/Core>
+#include <Eigen/SparseCore>
 #include <array>
 #include <vector>
 
@@ -105,7 +106,7 @@ HullXDerivative hull_x_derivative(const PanelMesh& hull);
 // slivers (under 1e-3 of the median panel area) are neither fitted (their gradient is 0) nor
 // used in the other panels' fits.
 struct HullGradient {
-  std::array<std::array<Eigen::MatrixXd, 3>, 4> T;
+  std::array<std::array<Eigen::SparseMatrix<double>, 3>, 4> T;  // about ten entries a row
   std::array<Eigen::VectorXd, 3> c;
   bool surface_images = false;
   Eigen::VectorXd tangential(int k, const Eigen::VectorXd& f, int parity_y, int parity_z,
