@@ -70,21 +70,36 @@ std::vector<std::array<double, 3>> fornberg(double z, const std::vector<double>&
   return c;
 }
 
-// Rankine influence of every panel (and its mirror) at field point x: D = int d(1/r)/dn,
-// S = int 1/r. 'self': the panel x is the centroid of (its own solid angle is 0, PV).
-void rankine_row(const std::vector<FlatPanel>& P, const std::vector<FlatPanel>& M, const Eigen::Vector3d& x,
-                 Eigen::Index self, Eigen::Index row, Eigen::MatrixXd& D, Eigen::MatrixXd& S) {
-  for (Eigen::Index j = 0; j < static_cast<Eigen::Index>(P.size()); ++j) {
-    double d = 0, s = 0;
-    for (int side = 0; side < 2; ++side) {
-      const FlatPanel& p = side == 0 ? P[static_cast<std::size_t>(j)] : M[static_cast<std::size_t>(j)];
-      const auto f = wave_green::rankine_influence(p, x, side == 0 && j == self);
-      s += f.source;
-      d += f.dipole;
+// The Rankine influence matrices of the panels and their images (images[0] the panels
+// themselves) at the panels' own centroids: D = int d(1/r)/dn, S = int 1/r, summed over the
+// images (a panel's own solid angle is 0, PV).
+void rankine_matrices(const std::vector<const std::vector<FlatPanel>*>& images, Eigen::MatrixXd& D, Eigen::MatrixXd& S) {
+  const std::vector<FlatPanel>& P = *images[0];
+  const auto n = static_cast<Eigen::Index>(P.size());
+  D.resize(n, n);
+  S.resize(n, n);
+  parallel_for(P.size(), [&](std::size_t r) {
+    const auto i = static_cast<Eigen::Index>(r);
+    for (Eigen::Index j = 0; j < n; ++j) {
+      double d = 0, s = 0;
+      for (std::size_t side = 0; side < images.size(); ++side) {
+        const auto f = wave_green::rankine_influence((*images[side])[static_cast<std::size_t>(j)], P[r].centroid, side == 0 && j == i);
+        s += f.source;
+        d += f.dipole;
+      }
+      D(i, j) = d;
+      S(i, j) = s;
     }
-    D(row, j) = d;
-    S(row, j) = s;
-  }
+  }, 16);
+}
+
+// The potential-form integral equation (2 pi - D) phi = -S q for the normal velocity q.
+Eigen::VectorXd rankine_potential(const Eigen::MatrixXd& D, const Eigen::MatrixXd& S, const Eigen::VectorXd& q) {
+  Eigen::MatrixXd A = -D;
+  A.diagonal().array() += two_pi;
+  const Eigen::VectorXd phi = A.partialPivLu().solve(-S * q);
+  if (!phi.allFinite()) throw NumericalError("rankine: non-finite steady potential");
+  return phi;
 }
 
 // Geometric growth q of 'n' widths summing to 1 with the first 'first'; 1 if first >= 1/n.
@@ -302,20 +317,8 @@ DoubleBodyFlow double_body_flow(const PanelMesh& hull, const HullGradient& grad,
     img[2].push_back(mirrored_in_surface(p));
     img[3].push_back(mirrored_in_surface(img[1].back()));
   }
-  Eigen::MatrixXd D(n, n), S(n, n);
-  parallel_for(static_cast<std::size_t>(n), [&](std::size_t r) {
-    const auto i = static_cast<Eigen::Index>(r);
-    for (Eigen::Index j = 0; j < n; ++j) {
-      double d = 0, s = 0;
-      for (std::size_t side = 0; side < 4; ++side) {
-        const auto f = wave_green::rankine_influence(img[side][static_cast<std::size_t>(j)], P[r].centroid, side == 0 && j == i);
-        s += f.source;
-        d += f.dipole;
-      }
-      D(i, j) = d;
-      S(i, j) = s;
-    }
-  }, 16);
+  Eigen::MatrixXd D, S;
+  rankine_matrices({&img[0], &img[1], &img[2], &img[3]}, D, S);
   // The disturbance of the stream -U x: d phi / dn = U n_x, so that W . n = 0.
   Eigen::VectorXd q(n), nx(n), ny(n), nz(n);
   for (Eigen::Index i = 0; i < n; ++i) {
@@ -325,10 +328,7 @@ DoubleBodyFlow double_body_flow(const PanelMesh& hull, const HullGradient& grad,
     nz(i) = nn.z();
     q(i) = U * nn.x();
   }
-  Eigen::MatrixXd A = -D;
-  A.diagonal().array() += two_pi;
-  const Eigen::VectorXd phi = A.partialPivLu().solve(-S * q);
-  if (!phi.allFinite()) throw NumericalError("rankine: non-finite double-body potential");
+  const Eigen::VectorXd phi = rankine_potential(D, S, q);
   DoubleBodyFlow f;
   f.velocity = Eigen::MatrixXd::Zero(n, 3);
   for (int k = 0; k < 3; ++k) {
@@ -394,11 +394,8 @@ RankineResult rankine_solve(const StripModel& m, const PanelMesh& hull, const Fr
   std::vector<FlatPanel> M;
   M.reserve(P.size());
   for (const auto& p : P) M.push_back(wave_green::mirrored(p));
-  Eigen::MatrixXd D(n, n), S(n, n);
-  parallel_for(static_cast<std::size_t>(n), [&](std::size_t r) {
-    const auto i = static_cast<Eigen::Index>(r);
-    rankine_row(P, M, P[r].centroid, i, i, D, S);
-  }, 16);
+  Eigen::MatrixXd D, S;
+  rankine_matrices({&P, &M}, D, S);
 
   // The free-surface operator: dphi/dn = (1/g) (i omega + nu - U d/dx)^2 phi, d/dx along the
   // rows corrected for their slope by d/dy across them.
@@ -478,10 +475,7 @@ RankineResult rankine_solve(const StripModel& m, const PanelMesh& hull, const Fr
   if (double_body_surface) {
     Eigen::VectorXd qd = Eigen::VectorXd::Zero(n);
     for (Eigen::Index i = 0; i < nh; ++i) qd(i) = U * P[static_cast<std::size_t>(i)].normal.x();
-    Eigen::MatrixXd Ad = -D;
-    Ad.diagonal().array() += two_pi;
-    const Eigen::VectorXd phd = Ad.partialPivLu().solve(-S * qd).tail(nf);
-    if (!phd.allFinite()) throw NumericalError("rankine: non-finite double-body potential on the free surface");
+    const Eigen::VectorXd phd = rankine_potential(D, S, qd).tail(nf);
     const Eigen::VectorXd px = Dx * phd, py = Dy0 * phd, pxx = Dxx * phd, pyy = Dyy0 * phd, pxy = Dy0 * (Dx * phd);
     // The unsteady potential's y-derivatives upwind against W_y (centred, they do not converge
     // with the panels: B35 5230 / 5415 / 1247 kg m/s at 0.025 / 0.0167 / 0.0125 Lpp).
