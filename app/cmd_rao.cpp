@@ -47,7 +47,8 @@ Action add_rao(CLI::App& app) {
     // Strip theory's wave-frequency diffraction has an approximate long-wave limit: its pitch
     // transfer function creeps above 1 beyond lambda/L 3 (docs/validation.md section 4).
     if (const auto st = std::dynamic_pointer_cast<const StripTheoryMotions>(cfg.motions);
-        st && st->setup().options.diffraction == DiffractionFrequency::wave &&
+        st && st->setup().options.formulation == StripFormulation::stf &&
+        st->setup().options.diffraction == DiffractionFrequency::wave &&
         std::any_of(lol.begin(), lol.end(), [](double x) { return x > 3.0; }))
       std::cerr << "propwave: note: beyond lambda/L 3 strip theory's wave-frequency diffraction leaves a pitch excess"
                    " (1.04 at 3, 1.12 at 40); strip_theory.diffraction_frequency = \"encounter\" tends to 1 there"

@@ -630,6 +630,14 @@ TEST(CliBadInput, UnknownDiffractionFrequency) {
   expect_exit_2("rao '" + (source_dir() / "examples/kcs_kp505/strip_theory.toml").string() +
                     "' --lambda-over-L 1.0 --set strip_theory.lid_panels=0",
                 {"strip_theory.toml", "strip_theory.lid_panels", "0", "1 to 100"}, d);
+  expect_exit_2("rao '" + (source_dir() / "examples/kcs_kp505/strip_theory.toml").string() +
+                    "' --lambda-over-L 1.0 --set strip_theory.formulation=ost",
+                {"strip_theory.toml", "strip_theory.formulation", "ost", "\"gerritsma_beukelman\""}, d);
+  // The diffraction frequency is STF's; Gerritsma & Beukelman's wave force has none.
+  expect_exit_2("rao '" + (source_dir() / "examples/kcs_kp505/strip_theory.toml").string() +
+                    "' --lambda-over-L 1.0 --set strip_theory.formulation=gerritsma_beukelman"
+                    " --set strip_theory.diffraction_frequency=encounter",
+                {"strip_theory.toml", "strip_theory.diffraction_frequency", "encounter", "\"stf\""}, d);
 }
 
 namespace {

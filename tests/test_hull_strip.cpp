@@ -1,6 +1,7 @@
 // Hull geometry, hydrostatics and strip theory on the KCS (validation against reference data).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "propwave/core/constants.hpp"
@@ -156,6 +157,87 @@ TEST(StripTheory, SectionsLidRemovesTheKcsIrregularFrequencies) {
   EXPECT_GT(worst_lewis, 0.02);
 }
 
+namespace {
+// A Wigley hull, y = B/2 (1 - (2 x'/L)^2)(1 - (z'/T)^2), L 4 m, B 0.4 m, T 0.25 m (its depth
+// 0.4 m), as 81 stations: its sections vanish at both ends, as Gerritsma & Beukelman's
+// integrations by parts assume.
+StripModel wigley_model() {
+  Hull h;
+  h.name = "wigley";
+  h.source = "test";
+  h.lpp_m = 4.0;
+  const double L = 4.0, B = 0.4, T = 0.25, depth = 0.4;
+  for (int i = 0; i <= 80; ++i) {
+    HullStation st;
+    st.x_m = L * i / 80.0;
+    const double xi = 2.0 * st.x_m / L - 1.0;
+    for (int j = 0; j <= 24; ++j) {
+      const double z = depth * j / 24.0;
+      const double zeta = std::min(1.0, (T - z) / T);
+      const double y = 0.5 * B * (1.0 - xi * xi) * (1.0 - (z < T ? zeta * zeta : 0.0));
+      st.points.emplace_back(std::max(y, 0.0), z);
+    }
+    h.stations.push_back(st);
+  }
+  StripShip ship;
+  ship.lpp_m = L;
+  ship.draft_m = T;
+  ship.kyy_m = 0.25 * L;
+  return make_strip_model(h, ship);
+}
+// The coefficients' impedance -omega^2 A + i omega B + C.
+Eigen::Matrix2cd impedance(const ForwardSpeedCoefficients& c, double w) {
+  return -w * w * c.added_mass.cast<std::complex<double>>() +
+         std::complex<double>(0.0, w) * c.damping.cast<std::complex<double>>() + c.restoring.cast<std::complex<double>>();
+}
+}  // namespace
+
+// Gerritsma & Beukelman's (1967) ordinary strip theory against STF's coefficients. At zero speed
+// both are the sections' integrals, exactly. At speed, on a hull whose sections vanish at both
+// ends, the heave equation is the same (integrate U da/dx by parts), and the pitch equation
+// differs by the terms that make STF's symmetric (Timman-Newman): Z53 by U B33^0 and Z55 by
+// -U int x b33 - i U^2 B33^0 / omega (derived in strip_theory.cpp's comment). On equally
+// spaced stations the central differences and the trapezoidal rule sum by parts exactly, so
+// the identities hold to rounding.
+TEST(StripTheory, GerritsmaBeukelmanAgainstStfsCoefficients) {
+  const StripModel m = wigley_model();
+  StripOptions stf, gb;
+  gb.formulation = StripFormulation::gerritsma_beukelman;
+  const Water water = fresh_water(15);
+  const double w = 5.0;
+  const ForwardSpeedCoefficients a = strip_forward_speed(m, stf, w, 0.0, water);
+  const ForwardSpeedCoefficients b = strip_forward_speed(m, gb, w, 0.0, water);
+  EXPECT_LT((a.added_mass - b.added_mass).norm(), 1e-12 * a.added_mass.norm());
+  EXPECT_LT((a.damping - b.damping).norm(), 1e-12 * a.damping.norm());
+  EXPECT_EQ(b.restoring.norm(), 0.0);
+  const double U = 0.3 * std::sqrt(9.80665 * 4.0);
+  const Eigen::Matrix2cd zs = impedance(strip_forward_speed(m, stf, w, U, water), w);
+  const Eigen::Matrix2cd zg = impedance(strip_forward_speed(m, gb, w, U, water), w);
+  const RadiationCoefficients z0 = strip_radiation(m, stf, w, water);
+  const double b33 = z0.damping(0, 0), xb = -z0.damping(1, 0);  // B53^0 = -int x b33
+  for (int j = 0; j < 2; ++j) EXPECT_LT(std::abs(zg(0, j) - zs(0, j)), 1e-9 * std::abs(zs(0, j))) << j;
+  EXPECT_LT(std::abs(zg(1, 0) - (zs(1, 0) + U * b33)), 1e-9 * std::abs(zs(1, 0))) << zg(1, 0) << " " << zs(1, 0);
+  const std::complex<double> d55(-U * xb, -U * U * b33 / w);
+  EXPECT_LT(std::abs(zg(1, 1) - (zs(1, 1) + d55)), 1e-9 * std::abs(zs(1, 1))) << zg(1, 1) << " " << zs(1, 1);
+  EXPECT_GT(std::abs(d55), 0.05 * std::abs(zs(1, 1)));  // the difference is not small
+}
+
+// Long waves: the ship follows the surface by either formulation.
+TEST(StripTheory, GerritsmaBeukelmanFollowsTheSurfaceInLongWaves) {
+  StripOptions gb;
+  gb.formulation = StripFormulation::gerritsma_beukelman;
+  const HeadSeaResponse r = head_sea_response(kcs_strip(), gb, 20.0, 2.196, fresh_water(15));
+  EXPECT_NEAR(r.rao.heave_amp, 1.0, 0.01);
+  EXPECT_NEAR(r.rao.heave_phase, 0.0, 0.01);
+  EXPECT_NEAR(r.rao.pitch_amp, 1.0, 0.03);
+  EXPECT_NEAR(r.rao.pitch_phase, 0.5 * pi, 0.05);
+  for (double lol : {2.0, 6.0}) {
+    const HeadSeaResponse l = head_sea_response(kcs_strip(), gb, lol, 2.196, fresh_water(15));
+    EXPECT_NEAR(l.rao.heave_amp, 1.0, 0.03) << lol;
+    EXPECT_NEAR(l.rao.pitch_amp, 1.0, 0.10) << lol;
+  }
+}
+
 TEST(StripTheory, HeaveResonancePeaksBetween1p1And1p35) {
   double best = 0, at = 0;
   for (double lol = 0.8; lol <= 2.0; lol += 0.025) {
@@ -183,6 +265,28 @@ TEST(StripTheoryValidation, KcsHeaveAndPitchAgainstTheSource3dValues) {
     EXPECT_GT(r.rao.heave_amp / ref.heave, 1.0) << ref.lol;  // overpredicted, as strip theory does
     EXPECT_LT(std::abs(wrap_phase(r.rao.pitch_phase - ref.phi_p)), 0.35) << ref.lol;
     EXPECT_LT(std::abs(wrap_phase(r.rao.heave_phase - ref.phi_h)), 0.35) << ref.lol;
+  }
+}
+
+// Gerritsma & Beukelman's ordinary strip theory on the same hull, against the same table: it
+// meets the heave target where STF misses it (found -1.6 % at lambda/L 1.15, +15.8 % at 1.30)
+// and misses it at 1.0 (-25 %), and it misses the pitch target (-16 / -13 / -5 %) and the lags
+// (heave +0.57 / +0.53 / +0.38, pitch +0.28 / +0.33 / +0.33 rad). Checked at those findings,
+// so that a change shows: heave within 20 % at 1.15 and 1.30, the rest at the tolerance
+// achieved; and its radiated-energy added resistance on its own motions, +6 / +0.2 / +8 % of
+// the experiments (7.94, 9.88, 7.56), within 10 %.
+TEST(StripTheoryValidation, GerritsmaBeukelmanAgainstTheSource3dValues) {
+  StripOptions gb;
+  gb.formulation = StripFormulation::gerritsma_beukelman;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const Ref& ref = source_table[i];
+    const HeadSeaResponse r = head_sea_response(kcs_strip(), gb, ref.lol, 2.196, fresh_water(15));
+    EXPECT_NEAR(r.rao.heave_amp / ref.heave, 1.0, ref.lol < 1.1 ? 0.27 : 0.20) << ref.lol;
+    EXPECT_NEAR(r.rao.pitch_amp / ref.pitch, 1.0, 0.18) << ref.lol;
+    EXPECT_LT(r.rao.pitch_amp / ref.pitch, 1.0) << ref.lol;  // underpredicted
+    EXPECT_LT(std::abs(wrap_phase(r.rao.pitch_phase - ref.phi_p)), 0.40) << ref.lol;
+    EXPECT_LT(std::abs(wrap_phase(r.rao.heave_phase - ref.phi_h)), 0.65) << ref.lol;
+    EXPECT_NEAR(r.sigma_aw / sigma_experiment[i], 1.0, 0.10) << ref.lol;
   }
 }
 

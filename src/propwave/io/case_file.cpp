@@ -202,6 +202,13 @@ std::shared_ptr<const StripSetup> make_strip(const std::shared_ptr<const Hull>& 
     o.diffraction = t->choice("diffraction_frequency", {"wave", "encounter"}, std::string("wave")) == "encounter"
                         ? DiffractionFrequency::encounter
                         : DiffractionFrequency::wave;
+    o.formulation = t->choice("formulation", {"stf", "gerritsma_beukelman"}, std::string("stf")) == "gerritsma_beukelman"
+                        ? StripFormulation::gerritsma_beukelman
+                        : StripFormulation::stf;
+    if (o.formulation != StripFormulation::stf && t->has("diffraction_frequency"))
+      t->fail("diffraction_frequency", o.diffraction == DiffractionFrequency::wave ? "wave" : "encounter",
+              "no diffraction_frequency with formulation = \"gerritsma_beukelman\" (its wave force is the relative "
+              "motion's; the key applies to \"stf\")");
     o.smith_correction = t->bool_or("smith_correction", true);
     t->finish();
   }
@@ -423,6 +430,7 @@ nlohmann::json resolved_inputs(const StudyConfig& cfg) {
                                    {"irregular_frequencies", irregular_frequencies_name(o.irregular)},
                                    {"irregular_guard", o.irregular_guard}, {"lid_panels", o.lid_panels},
                                    {"diffraction_frequency", o.diffraction == DiffractionFrequency::wave ? "wave" : "encounter"},
+                                   {"formulation", o.formulation == StripFormulation::stf ? "stf" : "gerritsma_beukelman"},
                                    {"smith_correction", o.smith_correction}}}};
   }
   if (cfg.panel) {

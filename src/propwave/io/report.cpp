@@ -83,11 +83,15 @@ std::string report_markdown(const StudyConfig& cfg, const StudyResult& res,
                       ps.options.diffraction == DiffractionFrequency::encounter ? "encounter" : "wave");
   } else if (cfg.strip && std::dynamic_pointer_cast<const StripTheoryMotions>(cfg.motions)) {
     const auto& o = cfg.strip->options;
-    how = fmt::format(" (strip theory, STF 1970: {} sections, {}; diffraction at the {} frequency)",
+    how = fmt::format(" (strip theory, {}: {} sections, {})",
+                      o.formulation == StripFormulation::stf ? "STF 1970" : "Gerritsma & Beukelman 1967",
                       cfg.strip->model.sections.size(),
                       o.method == SectionMethod::frank ? fmt::format("Frank close-fit, {} panels, {}", o.panels, irregular_treatment(o))
                                                        : std::string("Lewis forms"),
-                      o.diffraction == DiffractionFrequency::encounter ? "encounter" : "wave");
+                      o.formulation == StripFormulation::stf
+                          ? fmt::format("diffraction at the {} frequency",
+                                        o.diffraction == DiffractionFrequency::encounter ? "encounter" : "wave")
+                          : std::string("the wave's share by the relative motion at Smith's equivalent depth"));
   }
   md += fmt::format("- Motions from {}{}; phases used as {}; pitch pivot: {}; wave orbital inflow {}.\n",
                     cfg.motions->name(), how,

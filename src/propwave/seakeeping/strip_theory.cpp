@@ -96,11 +96,17 @@ double strip_max_frequency(const StripModel& m, double g) {
   return depth > 0 ? std::sqrt(100.0 * g / depth) : std::numeric_limits<double>::infinity();
 }
 
-RadiationCoefficients strip_radiation(const StripModel& m, const StripOptions& opt, double omega, const Water& water) {
+namespace {
+void check_strip_frequency(const StripModel& m, double omega, const Water& water) {
   if (!(omega > 0) || !std::isfinite(omega)) throw InputError("strip theory", "omega", std::to_string(omega), "a positive frequency");
   if (const double wmax = strip_max_frequency(m, water.gravity_mps2); omega > wmax)
     throw InputError("strip theory", "omega", std::to_string(omega),
                      "at most " + std::to_string(wmax) + " rad/s for this hull (K T <= 100; docs/models.md)");
+}
+}  // namespace
+
+RadiationCoefficients strip_radiation(const StripModel& m, const StripOptions& opt, double omega, const Water& water) {
+  check_strip_frequency(m, omega, water);
   const SectionCoefficients c = section_coefficients(m, opt, omega, water);
   return strip_integrals(m.x, c.a, c.b);
 }
@@ -186,9 +192,10 @@ RadiationCoefficients stf_speed_terms(const RadiationCoefficients& c0, double U,
   return c;
 }
 
-Eigen::Vector2cd solve_heave_pitch(const StripModel& m, const Water& water, double U, double w,
-                                   const Eigen::Matrix2d& A0, const Eigen::Matrix2d& B0, const Eigen::Vector2cd& F,
-                                   const Eigen::Matrix2d& extra_restoring) {
+namespace {
+// The coupled equations with the forward-speed added mass A and damping B as they stand.
+Eigen::Vector2cd solve_coupled(const StripModel& m, const Water& water, double w, const Eigen::Matrix2d& A,
+                               const Eigen::Matrix2d& B, const Eigen::Vector2cd& F, const Eigen::Matrix2d& extra_restoring) {
   const double g = water.gravity_mps2, rho = water.density_kgpm3;
   const auto& x = m.x;
   std::vector<double> bwl(x.size());
@@ -198,12 +205,6 @@ Eigen::Vector2cd solve_heave_pitch(const StripModel& m, const Water& water, doub
   const double xxAw = trapz(x, [&](std::size_t i) { return x[i] * x[i] * bwl[i]; });
   const double mass = rho * m.volume_m3, I55 = mass * m.kyy_m * m.kyy_m;
   const double w2 = w * w;
-  RadiationCoefficients zero;
-  zero.added_mass = A0;
-  zero.damping = B0;
-  const RadiationCoefficients c = stf_speed_terms(zero, U, w);
-  const Eigen::Matrix2d& A = c.added_mass;
-  const Eigen::Matrix2d& B = c.damping;
   const double A33 = A(0, 0), B33 = B(0, 0), C33 = rho * g * Aw + extra_restoring(0, 0);
   const double A35 = A(0, 1), B35 = B(0, 1), C35 = -rho * g * xAw + extra_restoring(0, 1);
   const double A53 = A(1, 0), B53 = B(1, 0), C53 = -rho * g * xAw + extra_restoring(1, 0);
@@ -213,6 +214,85 @@ Eigen::Vector2cd solve_heave_pitch(const StripModel& m, const Water& water, doub
   Z << -w2 * (mass + A33) + I * w * B33 + C33, -w2 * A35 + I * w * B35 + C35,
        -w2 * A53 + I * w * B53 + C53, -w2 * (I55 + A55) + I * w * B55 + C55;
   return Z.partialPivLu().solve(F);
+}
+
+// Smith's depth factor e^{-k T*} with the section's mean draft T* = area / waterline beam.
+double smith_factor(const SubmergedSection& s, double k) {
+  const double bwl = 2.0 * s.half_beam_wl_m;
+  return std::exp(-k * (bwl > 0 ? s.area_m2 / bwl : s.depth_m));
+}
+
+// Gerritsma & Beukelman's sectional damping of the relative motion, N = b33 - U da33/dx.
+std::vector<double> relative_motion_damping(const std::vector<double>& x, const std::vector<double>& a,
+                                            const std::vector<double>& b, double U);
+
+// d f / dx at the stations: central differences inside, one-sided at the ends.
+std::vector<double> station_derivative(const std::vector<double>& x, const std::vector<double>& f) {
+  const std::size_t n = x.size();
+  std::vector<double> d(n, 0.0);
+  if (n < 2) return d;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t lo = i == 0 ? 0 : i - 1, hi = i + 1 < n ? i + 1 : n - 1;
+    d[i] = (f[hi] - f[lo]) / (x[hi] - x[lo]);
+  }
+  return d;
+}
+
+std::vector<double> relative_motion_damping(const std::vector<double>& x, const std::vector<double>& a,
+                                            const std::vector<double>& b, double U) {
+  const std::vector<double> dadx = station_derivative(x, a);
+  std::vector<double> N(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) N[i] = b[i] - U * dadx[i];
+  return N;
+}
+
+// The forward-speed coefficients of a formulation from the sections' a33, b33 at omega_e
+// (StripFormulation, strip_theory.hpp).
+//  * stf: the zero-speed integrals with stf_speed_terms; no speed terms in the restoring.
+//  * gerritsma_beukelman (1967): a section at x moves vertically by z = z3 - x z5 (pitch bow
+//    down) and feels -[a D^2z/Dt^2 + N Dz/Dt + rho g b z], D/Dt = d/dt - U d/dx, N = b33 -
+//    U da33/dx, with D z/Dt = z3' - x z5' + U z5 and D^2 z/Dt^2 = z3'' - x z5'' + 2 U z5'.
+//    Heave from the sum of the sections' forces, pitch from minus their moments about the CG:
+//    A = [a0, -a1; -a1, a2], B = [n0, 2U a0 - n1; -n1, n2 - 2U a1], C = [0, U n0; 0, -U n1]
+//    with a_p = int x^p a dx and n_p = int x^p N dx.
+ForwardSpeedCoefficients forward_speed_from_sections(const std::vector<double>& x, const std::vector<double>& a,
+                                                     const std::vector<double>& b, double U, double w,
+                                                     StripFormulation formulation) {
+  ForwardSpeedCoefficients f;
+  if (formulation == StripFormulation::stf) {
+    const RadiationCoefficients c = stf_speed_terms(strip_integrals(x, a, b), U, w);
+    f.added_mass = c.added_mass;
+    f.damping = c.damping;
+    return f;
+  }
+  const std::vector<double> N = relative_motion_damping(x, a, b, U);
+  auto moment = [&](const std::vector<double>& v, int p) {
+    return trapz(x, [&](std::size_t i) { return std::pow(x[i], p) * v[i]; });
+  };
+  const double a0 = moment(a, 0), a1 = moment(a, 1), a2 = moment(a, 2);
+  const double n0 = moment(N, 0), n1 = moment(N, 1), n2 = moment(N, 2);
+  f.added_mass << a0, -a1, -a1, a2;
+  f.damping << n0, 2.0 * U * a0 - n1, -n1, n2 - 2.0 * U * a1;
+  f.restoring << 0.0, U * n0, 0.0, -U * n1;
+  return f;
+}
+}  // namespace
+
+ForwardSpeedCoefficients strip_forward_speed(const StripModel& m, const StripOptions& opt, double omega_e, double U,
+                                             const Water& water) {
+  check_strip_frequency(m, omega_e, water);
+  const SectionCoefficients c = section_coefficients(m, opt, omega_e, water);
+  return forward_speed_from_sections(m.x, c.a, c.b, U, omega_e, opt.formulation);
+}
+
+Eigen::Vector2cd solve_heave_pitch(const StripModel& m, const Water& water, double U, double w,
+                                   const Eigen::Matrix2d& A0, const Eigen::Matrix2d& B0, const Eigen::Vector2cd& F,
+                                   const Eigen::Matrix2d& extra_restoring) {
+  RadiationCoefficients zero;
+  zero.added_mass = A0;
+  zero.damping = B0;
+  const RadiationCoefficients c = stf_speed_terms(zero, U, w);
+  return solve_coupled(m, water, w, c.added_mass, c.damping, F, extra_restoring);
 }
 
 namespace {
@@ -227,24 +307,17 @@ double gerritsma_beukelman(const StripModel& m, const StripOptions& opt, const s
   const auto& x = m.x;
   const std::size_t n = m.sections.size();
   std::vector<double> integrand(n, 0.0);
+  const std::vector<double> bprime = relative_motion_damping(x, a, b, U);
   for (std::size_t i = 0; i < n; ++i) {
-    double dadx = 0;
-    if (n > 1) {
-      const std::size_t lo = i == 0 ? 0 : i - 1, hi = i + 1 < n ? i + 1 : n - 1;
-      dadx = (a[hi] - a[lo]) / (x[hi] - x[lo]);
-    }
-    const double bprime = b[i] - U * dadx;
-    const SubmergedSection& s = m.sections[i];
-    const double bwl = 2.0 * s.half_beam_wl_m;
-    const double Tstar = bwl > 0 ? s.area_m2 / bwl : s.depth_m;
-    const double smith = opt.smith_correction ? std::exp(-k * Tstar) : 1.0;
+    const double smith = opt.smith_correction ? smith_factor(m.sections[i], k) : 1.0;
     const cd zeta = -I * std::exp(I * k * x[i]);
     const cd Vz = I * w * (r.heave - x[i] * r.pitch) + U * r.pitch - I * w0 * zeta * smith;
-    integrand[i] = bprime * std::norm(Vz);
+    integrand[i] = bprime[i] * std::norm(Vz);
   }
   const double R = k / (2.0 * w) * trapz(x, [&](std::size_t i) { return integrand[i]; });
   return R * m.lpp_m / (rho * g * m.beam_m * m.beam_m);
 }
+
 }  // namespace
 
 HeadSeaResponse head_sea_response(const StripModel& m, const StripOptions& opt, double lol,
@@ -268,6 +341,7 @@ HeadSeaResponse head_sea_response(const StripModel& m, const StripOptions& opt, 
       const double ez = std::exp(k * h.midpoints[p].y()) * h.normals[p].y() * h.lengths[p];
       Ifk[i] += 2.0 * ez;                    // int_C e^{kz} n_z dl, both halves
     }
+    if (opt.formulation == StripFormulation::gerritsma_beukelman) continue;
     // The potential Green's theorem pairs with the diffraction potential: at omega0 by default
     // (DiffractionFrequency, strip_theory.hpp), a second section solve.
     std::optional<SectionSolve> at_w0;
@@ -279,16 +353,29 @@ HeadSeaResponse head_sea_response(const StripModel& m, const StripOptions& opt, 
     }
   }
   const auto& x = m.x;
-  const RadiationCoefficients c0 = strip_integrals(x, a, b);
-  // Excitation per unit wave amplitude: Froude-Krylov i rho g e^{ikx} int e^{kz} n_z, and the
-  // diffraction part from D(x) = int phi_D n_z = -omega0 e^{ikx} int psi_3 e^{kz} n_z,
-  // sectional force rho (i omega_e - U d/dx) D, integrated by parts.
-  auto fk = [&](std::size_t i) { return I * rho * g * std::exp(I * k * x[i]) * Ifk[i]; };
-  auto D = [&](std::size_t i) { return -w0 * std::exp(I * k * x[i]) * Id[i]; };
-  const cd F3 = trapz_c(x, [&](std::size_t i) { return fk(i) + rho * I * w * D(i); });
-  const cd F5 = -trapz_c(x, [&](std::size_t i) { return x[i] * (fk(i) + rho * I * w * D(i)); }) -
-                rho * U * trapz_c(x, [&](std::size_t i) { return D(i); });
-  const Eigen::Vector2cd eta = solve_heave_pitch(m, water, U, w, c0.added_mass, c0.damping, Eigen::Vector2cd(F3, F5));
+  const ForwardSpeedCoefficients c = forward_speed_from_sections(x, a, b, U, w, opt.formulation);
+  // Excitation per unit wave amplitude, the Froude-Krylov part i rho g e^{ikx} int e^{kz} n_z
+  // (the wave zeta(x) = -i e^{ikx}, method.md's phase at the CG) and
+  //  * stf: the diffraction part from D(x) = int phi_D n_z = -omega0 e^{ikx} int psi_3 e^{kz} n_z,
+  //    sectional force rho (i omega_e - U d/dx) D, integrated by parts (STF 1970 sec. 3);
+  //  * gerritsma_beukelman: the relative motion's wave part a D^2zeta*/Dt^2 + N Dzeta*/Dt with
+  //    the earth-fixed D/Dt = i omega0 on zeta* = zeta e^{-k T*} (Smith's equivalent depth).
+  std::vector<cd> q(n);
+  if (opt.formulation == StripFormulation::gerritsma_beukelman) {
+    const std::vector<double> N = relative_motion_damping(x, a, b, U);
+    for (std::size_t i = 0; i < n; ++i) {
+      const cd zeta = -I * std::exp(I * k * x[i]);
+      q[i] = -rho * g * zeta * Ifk[i] + (-w0 * w0 * a[i] + I * w0 * N[i]) * zeta * smith_factor(m.sections[i], k);
+    }
+  } else {
+    for (std::size_t i = 0; i < n; ++i)
+      q[i] = I * rho * g * std::exp(I * k * x[i]) * Ifk[i] + rho * I * w * (-w0 * std::exp(I * k * x[i]) * Id[i]);
+  }
+  const cd F3 = trapz_c(x, [&](std::size_t i) { return q[i]; });
+  cd F5 = -trapz_c(x, [&](std::size_t i) { return x[i] * q[i]; });
+  if (opt.formulation == StripFormulation::stf)
+    F5 -= rho * U * trapz_c(x, [&](std::size_t i) { return -w0 * std::exp(I * k * x[i]) * Id[i]; });
+  const Eigen::Vector2cd eta = solve_coupled(m, water, w, c.added_mass, c.damping, Eigen::Vector2cd(F3, F5), c.restoring);
   r.heave = eta(0);
   r.pitch = eta(1);
   if (!std::isfinite(std::abs(r.heave)) || !std::isfinite(std::abs(r.pitch)))

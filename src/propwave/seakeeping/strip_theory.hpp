@@ -48,6 +48,21 @@ enum class SectionMethod { frank, lewis };
 //    the KCS at Fr 0.26 and lambda/L 1.15).
 enum class DiffractionFrequency { wave, encounter };
 
+// The strip theory's forward-speed formulation.
+//  * stf: Salvesen, Tuck & Faltinsen (1970): the zero-speed coefficients with STF's speed
+//    terms (stf_speed_terms) and the diffraction force from the sections' potentials by
+//    Green's theorem (DiffractionFrequency). The default.
+//  * gerritsma_beukelman: the "modified" ordinary strip theory of Gerritsma & Beukelman (1967),
+//    "Analysis of the modified strip theory for the calculation of ship motions and wave
+//    bending moments", ISP 14(156): each section's force is that of the relative vertical
+//    motion s = z - zeta* in a strip of water the ship passes through,
+//    -[D/Dt (a33 Ds/Dt) + b33 Ds/Dt + rho g b s] with D/Dt = d/dt - U d/dx, so that
+//    U da33/dx enters the damping and the coupling; the wave's part zeta* at Smith's
+//    equivalent depth e^{-k T*}, T* = area / waterline beam (the Froude-Krylov force is
+//    integrated over the section as in stf). Its coefficients are not symmetric in the
+//    Timman-Newman sense.
+enum class StripFormulation { stf, gerritsma_beukelman };
+
 struct StripOptions {
   SectionMethod method = SectionMethod::frank;
   int panels = 16;               // Frank panels per half section
@@ -63,6 +78,7 @@ struct StripOptions {
   double irregular_guard = 0.85;
   int lid_panels = 4;
   DiffractionFrequency diffraction = DiffractionFrequency::wave;
+  StripFormulation formulation = StripFormulation::stf;
   bool smith_correction = true;  // e^{-k T*} on the wave's vertical velocity in the added resistance
 };
 
@@ -112,6 +128,18 @@ RadiationCoefficients strip_radiation(const StripModel& model, const StripOption
 // A53 = A53^0 + U B33^0 / omega^2, B53 = B53^0 - U A33^0, A55 = A55^0 + U^2 A33^0 / omega^2,
 // B55 = B55^0 + U^2 B33^0 / omega^2; heave-heave unchanged.
 RadiationCoefficients stf_speed_terms(const RadiationCoefficients& zero_speed, double speed_mps, double omega);
+
+// A formulation's forward-speed added mass, damping and the speed's share of the restoring
+// (index 0 heave, 1 pitch bow down, about the CG), from the sections' coefficients at the
+// encounter frequency omega_e (StripFormulation; strip_theory.cpp gives the terms). The
+// hydrostatic restoring is not included. stf: restoring zero.
+struct ForwardSpeedCoefficients {
+  Eigen::Matrix2d added_mass = Eigen::Matrix2d::Zero();
+  Eigen::Matrix2d damping = Eigen::Matrix2d::Zero();
+  Eigen::Matrix2d restoring = Eigen::Matrix2d::Zero();
+};
+ForwardSpeedCoefficients strip_forward_speed(const StripModel& model, const StripOptions& options, double omega_e,
+                                             double speed_mps, const Water& water);
 
 // The coupled heave and pitch equations at forward speed: the zero-speed added mass A0 and
 // damping B0 at omega_e (index 0 heave, 1 pitch; heave-pitch terms about the CG) with STF's
