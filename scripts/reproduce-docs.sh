@@ -19,11 +19,13 @@ done
 $B rao examples/kcs_kp505/strip_theory.toml --lambda-over-L 0.5:2.0:0.025 --sigma-aw --format csv > docs/results/kcs_rao_strip_theory.csv
 $B rao examples/kcs_kp505/strip_theory.toml --lambda-over-L 0.5:2.0:0.025 --sigma-aw --format csv --set strip_theory.diffraction_frequency=encounter > docs/results/kcs_rao_strip_theory_encounter.csv
 $B rao examples/kcs_kp505/strip_theory.toml --lambda-over-L 1.0,1.15,1.3 --sigma-aw --format csv --set strip_theory.method=lewis > docs/results/kcs_rao_strip_theory_lewis.csv
+$B rao examples/kcs_kp505/strip_theory.toml --lambda-over-L 0.5:2.0:0.025 --sigma-aw --format csv --set strip_theory.formulation=gerritsma_beukelman > docs/results/kcs_rao_strip_theory_gerritsma_beukelman.csv
 $B run examples/kcs_kp505/strip_theory.toml --out $out/strip --jobs 0 -q --format csv > docs/results/summary_strip_theory.csv
 cp $out/strip/figures/motions.png docs/figures/st_motions.png
 cp $out/strip/figures/sigma_aw.png docs/figures/st_sigma_aw.png
 python3 tools/plot_strip_variants.py docs/results/kcs_rao_strip_theory.csv docs/results/kcs_rao_strip_theory_encounter.csv \
-    examples/kcs_kp505/motions_source_aqwa.csv docs/figures/st_diffraction_frequency.png
+    docs/results/kcs_rao_strip_theory_gerritsma_beukelman.csv examples/kcs_kp505/motions_source_aqwa.csv \
+    docs/figures/st_diffraction_frequency.png
 # The 3-D panel method (docs/validation.md section 4; about 5 minutes on two cores).
 $B rao examples/kcs_kp505/strip_theory.toml --set motions.source=panel --lambda-over-L 0.5:2.0:0.05 --format csv > docs/results/kcs_rao_panel.csv
 # the forward-speed Rankine free surface (about 20 s a wave length on two cores)

@@ -1,12 +1,13 @@
 #!/usr/bin/env python3
-"""Figure of docs/validation.md section 4: the KCS's heave and pitch by strip theory with the
-sections' diffraction problem at the wave frequency (the default) and at the encounter
-frequency (STF 1970), against the source's 3-D table.
+"""Figure of docs/validation.md section 4: the KCS's heave and pitch by strip theory: STF with
+the sections' diffraction problem at the wave frequency (the default) and at the encounter
+frequency (STF 1970), and Gerritsma & Beukelman's (1967) ordinary strip theory, against the
+source's 3-D table.
 
-    python3 tools/plot_strip_variants.py WAVE.csv ENCOUNTER.csv REFERENCE.csv OUT.png
+    python3 tools/plot_strip_variants.py WAVE.csv ENCOUNTER.csv GERRITSMA_BEUKELMAN.csv REFERENCE.csv OUT.png
 
-WAVE.csv and ENCOUNTER.csv are `propwave rao --format csv` outputs; REFERENCE.csv has the
-columns lambda_L, heave_amp, heave_phase, pitch_amp, pitch_phase (method.md's convention).
+The first three are `propwave rao --format csv` outputs; REFERENCE.csv has the columns
+lambda_L, heave_amp, heave_phase, pitch_amp, pitch_phase (method.md's convention).
 """
 import math
 
@@ -45,11 +46,12 @@ def draw(curves, reference, out, title):
     save(fig, out)
 
 
-def main(wave, encounter, reference, out):
-    draw([(wave, "b-", "diffraction at $\\omega_0$ (default)"),
-          (encounter, "g--", "diffraction at $\\omega_e$ (STF 1970)")],
-         reference, out, "KCS, Fr 0.26, head waves: strip theory's two diffraction frequencies")
+def main(wave, encounter, gerritsma_beukelman, reference, out):
+    draw([(wave, "b-", "STF, diffraction at $\\omega_0$ (default)"),
+          (encounter, "g--", "STF, diffraction at $\\omega_e$ (STF 1970)"),
+          (gerritsma_beukelman, "m-.", "Gerritsma & Beukelman (1967)")],
+         reference, out, "KCS, Fr 0.26, head waves: strip theory's formulations")
 
 
 if __name__ == "__main__":
-    run(main, 4, __doc__)
+    run(main, 5, __doc__)
