@@ -93,19 +93,21 @@ TEST(Hydrostatics, ShippedStationTableMatchesTheOffsets) {
 // sections' added mass, logarithmic in frequency, leaves a pitch excess that does not vanish
 // with k (about U^2 B / (g L^2) times a constant of order 10): +8 % at lambda/L = 6, +12 % at
 // 40 (docs/validation.md section 4). At lambda/L = 2 both are within 8 % of 1.
+namespace {
+// Heave 1 with no lag and pitch 1 lagging by pi/2 (bow down), within the tolerances given.
+void expect_follows_the_surface(const HeadSeaResponse& r, double amp_tol, double pitch_tol, double phase_tol) {
+  EXPECT_NEAR(r.rao.heave_amp, 1.0, amp_tol) << r.lambda_over_L;
+  EXPECT_NEAR(r.rao.heave_phase, 0.0, phase_tol / 4) << r.lambda_over_L;
+  EXPECT_NEAR(r.rao.pitch_amp, 1.0, pitch_tol) << r.lambda_over_L;
+  EXPECT_NEAR(r.rao.pitch_phase, 0.5 * pi, phase_tol) << r.lambda_over_L;
+}
+}  // namespace
+
 TEST(StripTheory, LongWavesFollowTheSurface) {
   StripOptions encounter;
   encounter.diffraction = DiffractionFrequency::encounter;
-  const HeadSeaResponse r = head_sea_response(kcs_strip(), encounter, 6.0, 2.196, fresh_water(15));
-  EXPECT_NEAR(r.rao.heave_amp, 1.0, 0.03);
-  EXPECT_NEAR(r.rao.heave_phase, 0.0, 0.05);
-  EXPECT_NEAR(r.rao.pitch_amp, 1.0, 0.06);
-  EXPECT_NEAR(r.rao.pitch_phase, 0.5 * pi, 0.2);  // bow-down pitch lags the wave by pi/2
-  const HeadSeaResponse w = head_sea_response(kcs_strip(), StripOptions{}, 6.0, 2.196, fresh_water(15));
-  EXPECT_NEAR(w.rao.heave_amp, 1.0, 0.03);
-  EXPECT_NEAR(w.rao.heave_phase, 0.0, 0.05);
-  EXPECT_NEAR(w.rao.pitch_amp, 1.0, 0.10);
-  EXPECT_NEAR(w.rao.pitch_phase, 0.5 * pi, 0.2);
+  expect_follows_the_surface(head_sea_response(kcs_strip(), encounter, 6.0, 2.196, fresh_water(15)), 0.03, 0.06, 0.2);
+  expect_follows_the_surface(head_sea_response(kcs_strip(), StripOptions{}, 6.0, 2.196, fresh_water(15)), 0.03, 0.10, 0.2);
   for (const StripOptions& o : {encounter, StripOptions{}}) {
     const HeadSeaResponse l = head_sea_response(kcs_strip(), o, 2.0, 2.196, fresh_water(15));
     EXPECT_NEAR(l.rao.heave_amp, 1.0, 0.03);
@@ -226,11 +228,7 @@ TEST(StripTheory, GerritsmaBeukelmanAgainstStfsCoefficients) {
 TEST(StripTheory, GerritsmaBeukelmanFollowsTheSurfaceInLongWaves) {
   StripOptions gb;
   gb.formulation = StripFormulation::gerritsma_beukelman;
-  const HeadSeaResponse r = head_sea_response(kcs_strip(), gb, 20.0, 2.196, fresh_water(15));
-  EXPECT_NEAR(r.rao.heave_amp, 1.0, 0.01);
-  EXPECT_NEAR(r.rao.heave_phase, 0.0, 0.01);
-  EXPECT_NEAR(r.rao.pitch_amp, 1.0, 0.03);
-  EXPECT_NEAR(r.rao.pitch_phase, 0.5 * pi, 0.05);
+  expect_follows_the_surface(head_sea_response(kcs_strip(), gb, 20.0, 2.196, fresh_water(15)), 0.01, 0.03, 0.05);
   for (double lol : {2.0, 6.0}) {
     const HeadSeaResponse l = head_sea_response(kcs_strip(), gb, lol, 2.196, fresh_water(15));
     EXPECT_NEAR(l.rao.heave_amp, 1.0, 0.03) << lol;
