@@ -73,8 +73,10 @@ Action add_radiation(CLI::App& app) {
       "over frequency: omega [rad/s], A33 [kg], B33 [kg/s], A35 and A53 [kg m], B35 and B53\n"
       "[kg m/s], A55 [kg m^2], B55 [kg m^2/s]; pitch bow down about the CG. Zero-speed, or with\n"
       "--forward-speed at the ship's speed as the equations of motion use them (omega is then the\n"
-      "encounter frequency): STF's speed terms on the zero-speed values, or the Rankine method's\n"
-      "own with panel.free_surface = rankine. Values near the irregular frequencies are printed as\n"
+      "encounter frequency): STF's speed terms on the zero-speed values, Gerritsma & Beukelman's\n"
+      "with strip_theory.formulation = gerritsma_beukelman (its restoring speed terms folded into\n"
+      "the added mass as -C/omega^2), or the Rankine method's own with panel.free_surface =\n"
+      "rankine. Values near the irregular frequencies are printed as\n"
       "computed (see panel.remove_irregular_frequencies).");
   struct Opts {
     std::string file, range = "2:8:0.25", format = "table";

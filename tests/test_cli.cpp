@@ -524,6 +524,10 @@ TEST(Cli, ReportNamesTheComputedMotionSourcesSettings) {
             std::string::npos);
   EXPECT_NE(read_file(d / "strip/report.md").find("added resistance from gerritsma_beukelman on strip theory's motions"),
             std::string::npos);
+  r = run_cli(c + " -q --set strip_theory.formulation=gerritsma_beukelman --out '" + (d / "gb").string() + "'", d);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(read_file(d / "gb/report.md").find("strip theory, Gerritsma & Beukelman 1967: 57 sections"), std::string::npos);
+  EXPECT_NE(read_file(d / "gb/summary.json").find("\"formulation\": \"gerritsma_beukelman\""), std::string::npos);
   r = run_cli(c + " --set motions.source=panel --set panel.girth_panels=4 --out '" + (d / "panel").string() + "'", d);
   ASSERT_EQ(r.rc, 0) << r.err;
   const std::string report = read_file(d / "panel/report.md");
@@ -551,6 +555,14 @@ TEST(Cli, RadiationAtForwardSpeedAddsStfsSpeedTerms) {
   EXPECT_NEAR(u_from_a, 2.196, 1e-6);
   EXPECT_NEAR(u_from_b, 2.196, 1e-6);
   EXPECT_NEAR(f["B55"].get<double>() - z["B55"].get<double>(), 2.196 * 2.196 / (w * w) * b33, 1e-6 * b33);
+  // Gerritsma & Beukelman's: no speed term in A53 (STF's U B33 / omega^2 is what makes its
+  // cross terms symmetric), and its restoring term C35 = U B33 folded into A35 as -U B33 / omega^2.
+  const auto r2 = run_cli(c + " --forward-speed --set strip_theory.formulation=gerritsma_beukelman", d);
+  ASSERT_EQ(r2.rc, 0) << r2.err;
+  const auto g = nlohmann::json::parse(r2.out)[0];
+  EXPECT_NEAR(g["A53"].get<double>(), z["A53"].get<double>(), 1e-9 * std::abs(z["A53"].get<double>()));
+  EXPECT_NEAR(g["A35"].get<double>() - z["A35"].get<double>(), -2.196 * g["B33"].get<double>() / (w * w), 1e-6 * b33);
+  EXPECT_DOUBLE_EQ(g["A33"].get<double>(), a33);
 }
 
 // With the Rankine free surface, --forward-speed prints the method's own coefficients (a coarse

@@ -83,7 +83,7 @@ std::string report_markdown(const StudyConfig& cfg, const StudyResult& res,
                       ps.options.diffraction == DiffractionFrequency::encounter ? "encounter" : "wave");
   } else if (cfg.strip && std::dynamic_pointer_cast<const StripTheoryMotions>(cfg.motions)) {
     const auto& o = cfg.strip->options;
-    how = fmt::format(" (strip theory, {}: {} sections, {})",
+    how = fmt::format(" (strip theory, {}: {} sections, {}; {})",
                       o.formulation == StripFormulation::stf ? "STF 1970" : "Gerritsma & Beukelman 1967",
                       cfg.strip->model.sections.size(),
                       o.method == SectionMethod::frank ? fmt::format("Frank close-fit, {} panels, {}", o.panels, irregular_treatment(o))

@@ -76,7 +76,20 @@ ResultTable radiation_table(const StudyConfig& cfg, const std::vector<double>& o
   bool add_stf_terms = forward_speed;  // STF's speed terms on zero-speed coefficients
   std::function<RadiationCoefficients(double)> coefficients;
   if (std::dynamic_pointer_cast<const StripTheoryMotions>(cfg.motions) && cfg.strip) {
-    coefficients = [&](double w) { return strip_radiation(cfg.strip->model, cfg.strip->options, w, cfg.water); };
+    if (forward_speed) {
+      // The formulation's own (strip_forward_speed); speed terms in the restoring (Gerritsma &
+      // Beukelman's) folded into the added mass as -C / omega^2.
+      coefficients = [&cfg, U](double w) {
+        const ForwardSpeedCoefficients f = strip_forward_speed(cfg.strip->model, cfg.strip->options, w, U, cfg.water);
+        RadiationCoefficients c;
+        c.added_mass = f.added_mass - f.restoring / (w * w);
+        c.damping = f.damping;
+        return c;
+      };
+      add_stf_terms = false;
+    } else {
+      coefficients = [&](double w) { return strip_radiation(cfg.strip->model, cfg.strip->options, w, cfg.water); };
+    }
   } else if (std::dynamic_pointer_cast<const PanelMotions>(cfg.motions) && cfg.panel) {
     const PanelSetup& p = *cfg.panel;
     if (forward_speed && p.options.free_surface == PanelOptions::FreeSurface::rankine) {

@@ -30,8 +30,10 @@ std::vector<double> parse_lambda_range(const std::string& text);
 // panel; InputError otherwise) at each frequency: columns omega [rad/s], A33 [kg], B33 [kg/s],
 // A35, A53 [kg m], B35, B53 [kg m/s], A55 [kg m^2], B55 [kg m^2/s], pitch bow down about the
 // CG. Zero-speed (the free-surface Green function's, with either panel free surface), or with
-// forward_speed the coefficients at the ship's speed that the equations of motion use: STF's
-// speed terms on the zero-speed ones (stf_speed_terms), or the Rankine method's own with
+// forward_speed the coefficients at the ship's speed that the equations of motion use: the
+// strip formulation's (strip_forward_speed; Gerritsma & Beukelman's speed terms in the
+// restoring folded into the added mass as -C / omega^2), the panel method's with STF's speed
+// terms on its zero-speed ones (stf_speed_terms), or the Rankine method's own with
 // panel.free_surface = rankine (omega is then the encounter frequency; below tau = 1/4 the
 // method refuses, InputError). No refusal near irregular frequencies: the values are printed as
 // computed, so that they can be inspected there.
