@@ -22,13 +22,17 @@ StripModel kcs_model() {
 }
 }  // namespace
 
+// Argument 0: STF (the default); 1: Gerritsma & Beukelman's formulation, which has no
+// diffraction problem of its own (one section solve a frequency instead of two).
 static void BM_StripTheoryKcsFiftyWaveLengths(benchmark::State& st) {
   const StripModel m = kcs_model();
   const Water w = fresh_water(15.0);
+  StripOptions o;
+  if (st.range(0) == 1) o.formulation = StripFormulation::gerritsma_beukelman;
   for (auto _ : st)
-    for (int i = 0; i < 50; ++i) benchmark::DoNotOptimize(head_sea_response(m, StripOptions{}, 0.5 + 1.5 * i / 49.0, 2.196, w));
+    for (int i = 0; i < 50; ++i) benchmark::DoNotOptimize(head_sea_response(m, o, 0.5 + 1.5 * i / 49.0, 2.196, w));
 }
-BENCHMARK(BM_StripTheoryKcsFiftyWaveLengths)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StripTheoryKcsFiftyWaveLengths)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 // The 3-D panel method: one wave length of the KCS (two panel solves, 12 panels per half
 // girth, about 670 panels on the half hull).
