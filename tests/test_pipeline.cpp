@@ -104,6 +104,21 @@ TEST(QuasiSteady, PureHeaveIsCrossflowAndChangesNothing) {
   EXPECT_GT(heave.summary.hub_heave_amp_m, 0.1);  // it did move
 }
 
+// The quasi-steady heave-and-pitch thrust has no blade-rate part (the open-water curve has none)
+// and no encounter-rate part (with the pivot at the propeller the motions act at twice it), but
+// its cos(theta) and z' sin(theta) carry four times the encounter rate; fitted along with the
+// reported harmonics, that content no longer leaks into them (2e-9 of the mean did into the
+// blade rate's at lambda/L 1.3, H/lambda 1/30, which is not a whole number of encounter rates).
+TEST(QuasiSteady, HeaveAndPitchHaveNoEncounterOrBladeRateHarmonics) {
+  const auto wc = evaluate_wave_case(paper(), 1.3, 1.0 / 30.0);
+  const auto solver = make_solver("quasi-steady", Settings("t"), paper().propeller);
+  const CaseResult r = run_case(paper(), wc, {"hp", 0, MotionConfig::heave_pitch}, *solver);
+  EXPECT_EQ(r.summary.KT_amp_blade, 0.0);
+  EXPECT_EQ(r.summary.KQ_amp_blade, 0.0);
+  EXPECT_EQ(r.summary.KT_amp_enc, 0.0);
+  EXPECT_GT(r.summary.KT_amp_2enc, 1e-3);  // the motions' effect is there, at twice the encounter rate
+}
+
 TEST(QuasiSteady, CgPivotAddsLeverArmHeaveOfTheHub) {
   StudyConfig cfg = paper();
   cfg.pivot = PitchPivot::cg;

@@ -165,10 +165,14 @@ CaseResult summarize_case(const StudyConfig& cfg, const WaveCase& wc, const Case
   // A window shorter than an encounter period cannot tell the encounter harmonics from the
   // mean (short CFD runs): they are fitted at the blade rate only and reported as 0.
   const bool encounter_resolved = w_e * (win.t_end_s - win.t_start_s) >= two_pi * (1 - 1e-9);
-  const double w_enc = encounter_resolved ? w_e : w_b;
   if (!encounter_resolved)
     sr.warnings.push_back("analysis window shorter than an encounter period: encounter harmonics not computed (0)");
-  const std::vector<double> omegas{w_enc, 2 * w_enc, w_b};
+  // The blade rate first; then the encounter rate's first four harmonics: the third and fourth
+  // are not reported, but left out of the fit they would leak into the blade rate's, which is
+  // not a whole number of them (the quasi-steady heave-and-pitch thrust, whose cos(theta) and
+  // z' sin(theta) carry 4 omega_e, put 2e-9 of its mean there).
+  const std::vector<double> omegas =
+      encounter_resolved ? std::vector<double>{w_b, w_e, 2 * w_e, 3 * w_e, 4 * w_e} : std::vector<double>{w_b};
   const HarmonicFit fT = fit_harmonics(h.t, T, win, omegas);
   const HarmonicFit fQ = fit_harmonics(h.t, Q, win, omegas);
   std::vector<double> Fy, Fz;
@@ -176,7 +180,7 @@ CaseResult summarize_case(const StudyConfig& cfg, const WaveCase& wc, const Case
     Fy.push_back(f.y());
     Fz.push_back(f.z());
   }
-  const HarmonicFit fFz = fit_harmonics(h.t, Fz, win, {w_enc});
+  const HarmonicFit fFz = fit_harmonics(h.t, Fz, win, {encounter_resolved ? w_e : w_b});
 
   CaseSummary& s = r.summary;
   s.id = spec.id;
@@ -202,15 +206,15 @@ CaseResult summarize_case(const StudyConfig& cfg, const WaveCase& wc, const Case
   s.KQ_mean = s.Q_mean_Nm * kq_scale;
   s.eta_mean = s.J * s.KT_mean / (two_pi * s.KQ_mean);  // method.md step 6, nominal J
   if (encounter_resolved) {
-    s.KT_amp_enc = fT.components[0].amplitude * kt_scale;
-    s.KQ_amp_enc = fQ.components[0].amplitude * kq_scale;
-    s.KT_phase_enc = fT.components[0].phase_lag;
-    s.KQ_phase_enc = fQ.components[0].phase_lag;
-    s.KT_amp_2enc = fT.components[1].amplitude * kt_scale;
-    s.KQ_amp_2enc = fQ.components[1].amplitude * kq_scale;
+    s.KT_amp_enc = fT.components[1].amplitude * kt_scale;
+    s.KQ_amp_enc = fQ.components[1].amplitude * kq_scale;
+    s.KT_phase_enc = fT.components[1].phase_lag;
+    s.KQ_phase_enc = fQ.components[1].phase_lag;
+    s.KT_amp_2enc = fT.components[2].amplitude * kt_scale;
+    s.KQ_amp_2enc = fQ.components[2].amplitude * kq_scale;
   }
-  s.KT_amp_blade = fT.components[2].amplitude * kt_scale;
-  s.KQ_amp_blade = fQ.components[2].amplitude * kq_scale;
+  s.KT_amp_blade = fT.components[0].amplitude * kt_scale;
+  s.KQ_amp_blade = fQ.components[0].amplitude * kq_scale;
   s.Fy_mean_N = window_mean(h.t, Fy, win);
   s.Fz_mean_N = window_mean(h.t, Fz, win);
   if (encounter_resolved) s.Fz_amp_enc_N = fFz.components[0].amplitude;
