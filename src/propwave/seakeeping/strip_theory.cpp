@@ -222,10 +222,6 @@ double smith_factor(const SubmergedSection& s, double k) {
   return std::exp(-k * (bwl > 0 ? s.area_m2 / bwl : s.depth_m));
 }
 
-// Gerritsma & Beukelman's sectional damping of the relative motion, N = b33 - U da33/dx.
-std::vector<double> relative_motion_damping(const std::vector<double>& x, const std::vector<double>& a,
-                                            const std::vector<double>& b, double U);
-
 // d f / dx at the stations: central differences inside, one-sided at the ends.
 std::vector<double> station_derivative(const std::vector<double>& x, const std::vector<double>& f) {
   const std::size_t n = x.size();
@@ -238,6 +234,7 @@ std::vector<double> station_derivative(const std::vector<double>& x, const std::
   return d;
 }
 
+// Gerritsma & Beukelman's sectional damping of the relative motion, N = b33 - U da33/dx.
 std::vector<double> relative_motion_damping(const std::vector<double>& x, const std::vector<double>& a,
                                             const std::vector<double>& b, double U) {
   const std::vector<double> dadx = station_derivative(x, a);
@@ -317,7 +314,6 @@ double gerritsma_beukelman(const StripModel& m, const StripOptions& opt, const s
   const double R = k / (2.0 * w) * trapz(x, [&](std::size_t i) { return integrand[i]; });
   return R * m.lpp_m / (rho * g * m.beam_m * m.beam_m);
 }
-
 }  // namespace
 
 HeadSeaResponse head_sea_response(const StripModel& m, const StripOptions& opt, double lol,
@@ -360,21 +356,21 @@ HeadSeaResponse head_sea_response(const StripModel& m, const StripOptions& opt, 
   //    sectional force rho (i omega_e - U d/dx) D, integrated by parts (STF 1970 sec. 3);
   //  * gerritsma_beukelman: the relative motion's wave part a D^2zeta*/Dt^2 + N Dzeta*/Dt with
   //    the earth-fixed D/Dt = i omega0 on zeta* = zeta e^{-k T*} (Smith's equivalent depth).
-  std::vector<cd> q(n);
-  if (opt.formulation == StripFormulation::gerritsma_beukelman) {
-    const std::vector<double> N = relative_motion_damping(x, a, b, U);
-    for (std::size_t i = 0; i < n; ++i) {
-      const cd zeta = -I * std::exp(I * k * x[i]);
-      q[i] = -rho * g * zeta * Ifk[i] + (-w0 * w0 * a[i] + I * w0 * N[i]) * zeta * smith_factor(m.sections[i], k);
+  const bool gb = opt.formulation == StripFormulation::gerritsma_beukelman;
+  const std::vector<double> N = gb ? relative_motion_damping(x, a, b, U) : std::vector<double>{};
+  std::vector<cd> q(n), D(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const cd zeta = -I * std::exp(I * k * x[i]);
+    q[i] = -rho * g * zeta * Ifk[i];  // Froude-Krylov
+    if (gb) {
+      q[i] += (-w0 * w0 * a[i] + I * w0 * N[i]) * zeta * smith_factor(m.sections[i], k);
+    } else {
+      D[i] = -w0 * std::exp(I * k * x[i]) * Id[i];
+      q[i] += rho * I * w * D[i];
     }
-  } else {
-    for (std::size_t i = 0; i < n; ++i)
-      q[i] = I * rho * g * std::exp(I * k * x[i]) * Ifk[i] + rho * I * w * (-w0 * std::exp(I * k * x[i]) * Id[i]);
   }
   const cd F3 = trapz_c(x, [&](std::size_t i) { return q[i]; });
-  cd F5 = -trapz_c(x, [&](std::size_t i) { return x[i] * q[i]; });
-  if (opt.formulation == StripFormulation::stf)
-    F5 -= rho * U * trapz_c(x, [&](std::size_t i) { return -w0 * std::exp(I * k * x[i]) * Id[i]; });
+  const cd F5 = -trapz_c(x, [&](std::size_t i) { return x[i] * q[i]; }) - rho * U * trapz_c(x, [&](std::size_t i) { return D[i]; });
   const Eigen::Vector2cd eta = solve_coupled(m, water, w, c.added_mass, c.damping, Eigen::Vector2cd(F3, F5), c.restoring);
   r.heave = eta(0);
   r.pitch = eta(1);
