@@ -26,7 +26,7 @@ Action add_hydrostatics(CLI::App& app) {
   cmd->add_option("hull", o->file, "Hull file (.fix, .csv, .obj, .stl)")->required();
   cmd->add_option("--draft", o->draft, "Mean draft at midship, in the output units (after --scale)")->required();
   cmd->add_option("--trim", o->trim, "Trim T_aft - T_fwd (+ by the stern), output units")->check(finite_number())->capture_default_str();
-  cmd->add_option("--lpp", o->lpp, "Lpp in the hull file's units (required for .csv and meshes; .fix defaults to the FP station)");
+  cmd->add_option("--lpp", o->lpp, "Lpp in the hull file's units (required: the hull files do not carry it)");
   cmd->add_option("--scale", o->scale, "Multiply every hull length by this (e.g. 1/31.6 for model scale)")
       ->capture_default_str();
   cmd->add_option("--x-ap", o->mesh.x_ap, "Meshes: x of the AP in mesh units")->check(finite_number())->capture_default_str();
@@ -41,6 +41,7 @@ Action add_hydrostatics(CLI::App& app) {
     if (!(o->scale > 0) || !std::isfinite(o->scale)) throw InputError("command line", "--scale", std::to_string(o->scale), "a positive factor");
     const double lpp = o->lpp;
     const std::filesystem::path path = o->file;
+    io::check_hull_file(path);  // a case file or a typo is named before the missing --lpp
     if (lpp == 0)
       throw InputError("command line", "--lpp", "missing", "the hull's Lpp in the file's units (the hull files do not carry it)");
     if (!(lpp > 0) || !std::isfinite(lpp))

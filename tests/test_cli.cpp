@@ -195,6 +195,9 @@ TEST(CliBadInput, UnknownHullFileType) {
   TempDir d;
   write_file(d / "hull.iges", "x");
   expect_exit_2("hydrostatics '" + (d / "hull.iges").string() + "' --lpp 7 --draft 0.3", {"hull.iges", ".fix"}, d);
+  // A case file given for the hull is named as such before the missing --lpp.
+  expect_exit_2("hydrostatics '" + (example_dir() / "strip_theory.toml").string() + "' --draft 0.3",
+                {"strip_theory.toml", "file extension", ".toml", ".fix"}, d);
 }
 
 TEST(CliBadInput, BadLambdaRange) {

@@ -235,13 +235,19 @@ Hull read_mesh(const std::filesystem::path& path, const MeshFrame& fr) {
   return h;
 }
 
-Hull read_hull(const std::filesystem::path& path, double lpp, const MeshFrame& frame) {
+void check_hull_file(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path)) throw InputError(path.string(), "", "", "an existing hull file");
+  const std::string ext = lower_ext(path);
+  if (ext != ".fix" && ext != ".csv" && ext != ".obj" && ext != ".stl")
+    throw InputError(path.string(), "file extension", "\"" + ext + "\"", "one of .fix (NMRI offsets), .csv (stations), .obj, .stl");
+}
+
+Hull read_hull(const std::filesystem::path& path, double lpp, const MeshFrame& frame) {
+  check_hull_file(path);
   const std::string ext = lower_ext(path);
   if (ext == ".fix") return read_nmri_fix(path, lpp);
   if (ext == ".csv") return read_station_csv(path, lpp);
-  if (ext == ".obj" || ext == ".stl") return read_mesh(path, frame);
-  throw InputError(path.string(), "file extension", "\"" + ext + "\"", "one of .fix (NMRI offsets), .csv (stations), .obj, .stl");
+  return read_mesh(path, frame);
 }
 
 }  // namespace propwave::io

@@ -30,8 +30,12 @@ Hull read_station_csv(const std::filesystem::path& path, double lpp_m);
 // fine for sections that are single-valued in z, i.e. without tumblehome pockets).
 Hull read_mesh(const std::filesystem::path& path, const MeshFrame& frame);
 
-// By extension: .fix, .csv, .obj, .stl. lpp_m is required for .fix and .csv (the files do
-// not carry it); for meshes frame.lpp is used.
+// InputError naming the file unless it exists and has a hull file's extension (.fix, .csv,
+// .obj, .stl, any case).
+void check_hull_file(const std::filesystem::path& path);
+
+// By extension: .fix, .csv, .obj, .stl (check_hull_file). lpp_m is required for .fix and .csv
+// (the files do not carry it); for meshes frame.lpp is used.
 Hull read_hull(const std::filesystem::path& path, double lpp_m, const MeshFrame& frame);
 
 }  // namespace propwave::io
