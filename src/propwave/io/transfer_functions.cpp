@@ -73,7 +73,6 @@ std::vector<double> parse_lambda_range(const std::string& text) { return parse_n
 ResultTable radiation_table(const StudyConfig& cfg, const std::vector<double>& omegas, bool forward_speed,
                             const RowProgress& progress) {
   const double U = cfg.ship.speed_mps;
-  bool add_stf_terms = forward_speed;  // STF's speed terms on zero-speed coefficients
   std::function<RadiationCoefficients(double)> coefficients;
   if (std::dynamic_pointer_cast<const StripTheoryMotions>(cfg.motions) && cfg.strip) {
     if (forward_speed) {
@@ -86,7 +85,6 @@ ResultTable radiation_table(const StudyConfig& cfg, const std::vector<double>& o
         c.damping = f.damping;
         return c;
       };
-      add_stf_terms = false;
     } else {
       coefficients = [&](double w) { return strip_radiation(cfg.strip->model, cfg.strip->options, w, cfg.water); };
     }
@@ -98,17 +96,18 @@ ResultTable radiation_table(const StudyConfig& cfg, const std::vector<double>& o
       coefficients = [&p, &cfg, U, fs](double w) {
         return rankine_solve(p.strip->model, p.mesh, *fs, p.rankine, w, U, 0.0, cfg.water).coefficients;
       };
-      add_stf_terms = false;
     } else {
-      coefficients = [&p, &cfg](double w) {
-        return panel_radiation(p.mesh, w, cfg.water.gravity_mps2, cfg.water.density_kgpm3, p.strip->model.zg_m);
+      // The zero-speed Green function's, with STF's speed terms at forward speed.
+      coefficients = [&p, &cfg, U, forward_speed](double w) {
+        const RadiationCoefficients c =
+            panel_radiation(p.mesh, w, cfg.water.gravity_mps2, cfg.water.density_kgpm3, p.strip->model.zg_m);
+        return forward_speed ? stf_speed_terms(c, U, w) : c;
       };
     }
   } else {
     throw InputError(cfg.case_file.string(), "motions.source", "\"" + cfg.motions->name() + "\"",
                      "\"strip_theory\" or \"panel\": the coefficients are computed from the [hull]");
   }
-  if (add_stf_terms) coefficients = [zero = coefficients, U](double w) { return stf_speed_terms(zero(w), U, w); };
   ResultTable t;
   t.columns = {"omega", "A33", "B33", "A35", "B35", "A53", "B53", "A55", "B55"};
   add_rows_in_parallel(t, omegas, [&](double w) -> std::vector<double> {

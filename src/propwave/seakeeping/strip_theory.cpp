@@ -252,9 +252,11 @@ std::vector<double> relative_motion_damping(const std::vector<double>& x, const 
 //    Heave from the sum of the sections' forces, pitch from minus their moments about the CG:
 //    A = [a0, -a1; -a1, a2], B = [n0, 2U a0 - n1; -n1, n2 - 2U a1], C = [0, U n0; 0, -U n1]
 //    with a_p = int x^p a dx and n_p = int x^p N dx.
+// N: relative_motion_damping(x, a, b, U) for gerritsma_beukelman (the caller's, which its
+// excitation uses too), empty for stf.
 ForwardSpeedCoefficients forward_speed_from_sections(const std::vector<double>& x, const std::vector<double>& a,
-                                                     const std::vector<double>& b, double U, double w,
-                                                     StripFormulation formulation) {
+                                                     const std::vector<double>& b, const std::vector<double>& N,
+                                                     double U, double w, StripFormulation formulation) {
   ForwardSpeedCoefficients f;
   if (formulation == StripFormulation::stf) {
     const RadiationCoefficients c = stf_speed_terms(strip_integrals(x, a, b), U, w);
@@ -262,7 +264,6 @@ ForwardSpeedCoefficients forward_speed_from_sections(const std::vector<double>& 
     f.damping = c.damping;
     return f;
   }
-  const std::vector<double> N = relative_motion_damping(x, a, b, U);
   auto moment = [&](const std::vector<double>& v, int p) {
     return trapz(x, [&](std::size_t i) { return std::pow(x[i], p) * v[i]; });
   };
@@ -279,7 +280,9 @@ ForwardSpeedCoefficients strip_forward_speed(const StripModel& m, const StripOpt
                                              const Water& water) {
   check_strip_frequency(m, omega_e, water);
   const SectionCoefficients c = section_coefficients(m, opt, omega_e, water);
-  return forward_speed_from_sections(m.x, c.a, c.b, U, omega_e, opt.formulation);
+  const bool gb = opt.formulation == StripFormulation::gerritsma_beukelman;
+  return forward_speed_from_sections(m.x, c.a, c.b, gb ? relative_motion_damping(m.x, c.a, c.b, U) : std::vector<double>{},
+                                     U, omega_e, opt.formulation);
 }
 
 Eigen::Vector2cd solve_heave_pitch(const StripModel& m, const Water& water, double U, double w,
@@ -349,7 +352,6 @@ HeadSeaResponse head_sea_response(const StripModel& m, const StripOptions& opt, 
     }
   }
   const auto& x = m.x;
-  const ForwardSpeedCoefficients c = forward_speed_from_sections(x, a, b, U, w, opt.formulation);
   // Excitation per unit wave amplitude, the Froude-Krylov part i rho g e^{ikx} int e^{kz} n_z
   // (the wave zeta(x) = -i e^{ikx}, method.md's phase at the CG) and
   //  * stf: the diffraction part from D(x) = int phi_D n_z = -omega0 e^{ikx} int psi_3 e^{kz} n_z,
@@ -358,6 +360,7 @@ HeadSeaResponse head_sea_response(const StripModel& m, const StripOptions& opt, 
   //    the earth-fixed D/Dt = i omega0 on zeta* = zeta e^{-k T*} (Smith's equivalent depth).
   const bool gb = opt.formulation == StripFormulation::gerritsma_beukelman;
   const std::vector<double> N = gb ? relative_motion_damping(x, a, b, U) : std::vector<double>{};
+  const ForwardSpeedCoefficients c = forward_speed_from_sections(x, a, b, N, U, w, opt.formulation);
   std::vector<cd> q(n), D(n, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     const cd zeta = -I * std::exp(I * k * x[i]);
