@@ -784,6 +784,28 @@ TEST(Cli, VlmStudyInTheHullsWakeField) {
   EXPECT_NE(rerun.err.find("(0 kept from an earlier run)"), std::string::npos) << rerun.err;
 }
 
+// The surrogate builds its table in the field (a tiny lattice and table): the field's upflow
+// pushes the disc up and its shape raises the thrust at the same disc-mean stream.
+TEST(Cli, VlmSurrogateStudyInTheHullsWakeField) {
+  TempDir d;
+  const auto file = tiny_vlm_case(d);
+  const std::string surrogate =
+      " --set solver.name='\"vlm-surrogate\"' --set solver.settings.J_min=0.3 --set solver.settings.J_max=0.5"
+      " --set solver.settings.J_step=0.2 --set solver.settings.crossflow_max=0.2 --set solver.settings.crossflow_steps=1"
+      " --set solver.settings.revolutions=2 --set solver.settings.degrees_per_step=15";
+  const auto r0 = run_cli("run '" + file.string() + "' --out '" + (d / "o0").string() + "' -q --no-figures" + surrogate, d);
+  const auto r1 = run_cli("run '" + file.string() + "' --out '" + (d / "o1").string() + "' -q --no-figures" + surrogate +
+                              wake_field_options(), d);
+  ASSERT_EQ(r0.rc, 0) << r0.err;
+  ASSERT_EQ(r1.rc, 0) << r1.err;
+  const auto c0 = nlohmann::json::parse(read_file(d / "o0/summary.json")).at("summary").at(0);
+  const auto c1 = nlohmann::json::parse(read_file(d / "o1/summary.json")).at("summary").at(0);
+  EXPECT_EQ(c1.at("solver"), "vlm-surrogate");
+  EXPECT_NEAR(c0.at("Fz_mean_N").get<double>(), 0.0, 1e-6);
+  EXPECT_GT(c1.at("Fz_mean_N").get<double>(), 0.005 * c1.at("T_mean_N").get<double>());
+  EXPECT_GT(c1.at("KT_mean").get<double>(), c0.at("KT_mean").get<double>());
+}
+
 // A wake field needs the blade solver and a sound table, and the CFD case does not take one.
 TEST(CliBadInput, WakeFieldNeedsTheBladeSolverAndASoundTable) {
   TempDir d;

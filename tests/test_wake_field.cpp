@@ -288,3 +288,75 @@ TEST(VlmInWake, WakeFieldsLoadTheBladesAsTheirStreamsDo) {
   EXPECT_NEAR(blade[1].amplitude / blade[0].amplitude, 2.0, 0.02);
   EXPECT_NEAR(blade[1].phase_lag, pi, 0.5);
 }
+
+namespace {
+// A stream plus a uniform velocity.
+class PlusUniform final : public InflowField {
+ public:
+  PlusUniform(const InflowField& base, Eigen::Vector3d du) : base_(base), du_(std::move(du)) {}
+  Eigen::Vector3d velocity(const Eigen::Vector3d& p, double t) const override { return base_.velocity(p, t) + du_; }
+  Eigen::Vector3d convection_velocity(const Eigen::Vector3d& p, double t) const override {
+    return base_.convection_velocity(p, t) + du_;
+  }
+
+ private:
+  const InflowField& base_;
+  Eigen::Vector3d du_;
+};
+}  // namespace
+
+// The surrogate built in a wake field (the illustrative single-screw field of examples/wakes/):
+// its table holds the field plus a signed vertical crossflow, and a case's stream that is one
+// of its points reads back as that point, at another shaft rate too (the table is
+// non-dimensional): the disc means that give the instant's J and crossflow use the quadrature
+// the table's field speed is set with. The field is seen: the shape raises the thrust at the
+// same disc-mean stream, the upflow pushes the disc up, and more crossflow up pushes it further.
+TEST(VlmSurrogateInWake, ReadsItsTablePointsBackAndSeesTheField) {
+  const PropellerModel m = blade_model(std::make_shared<PropellerGeometry>(
+      io::read_propeller_geometry(source_dir() / "examples/propellers/kp505_equivalent.toml")));
+  auto field = std::make_shared<const WakeField>(
+      io::read_wake_field_csv(source_dir() / "examples/wakes/synthetic_single_screw.csv", true));
+  Settings s("test");
+  s.set("radial_panels", 8LL);
+  s.set("chordwise_panels", 4LL);
+  s.set("J_min", 0.5);
+  s.set("J_max", 0.6);
+  s.set("J_step", 0.1);
+  s.set("crossflow_max", 0.1);
+  s.set("crossflow_steps", 1LL);
+  s.set("revolutions", 3.0);
+  s.set("degrees_per_step", 10.0);
+  s.set("reference_n_rps", 13.4);
+  const SolverWake wake{field, m.geometry->hub_ratio()};
+  const VlmSurrogateSolver sur(s, m, &wake);
+  const VlmSurrogateSolver plain(s, m);
+  ASSERT_TRUE(sur.in_wake_field());
+  ASSERT_EQ(sur.table().size(), 6u);  // J 0.5, 0.6 by crossflow -0.1, 0, +0.1
+  EXPECT_DOUBLE_EQ(sur.table()[0].crossflow, -0.1);
+  EXPECT_NEAR(sur.field_disc_mean_axial(), field->disc_mean_axial(wake.hub_ratio), 2e-3);
+
+  const double n = 10.0, D = m.diameter_m, R = 0.5 * D, nD = n * D;
+  const double kt = 1.0 / (fresh_water(15).density_kgpm3 * n * n * std::pow(D, 4));
+  PropellerMotionSpec spec;
+  spec.n_rps = n;
+  const PropellerKinematics kin(spec);
+  const double VA = 0.5 * nD;
+  const HullWakeStream stream(field, VA / sur.field_disc_mean_axial(), VA, R, wake.hub_ratio, kin, std::nullopt);
+  auto last_force = [&](const InflowField& inflow) {
+    const SolverResult r = sur.run(SolverRequest{m, kin, inflow, fresh_water(15), n, VA, TimeGrid{0.05, 0.01}});
+    EXPECT_TRUE(r.warnings.empty()) << r.warnings.front();
+    return Eigen::Vector3d(r.history.force.back() * kt);
+  };
+  const ObliqueLoads& level = sur.table()[1];  // J 0.5, no crossflow
+  const ObliqueLoads& up = sur.table()[2];     // J 0.5, 0.1 n D up
+  EXPECT_NEAR((last_force(stream) - level.KF).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((last_force(PlusUniform(stream, Eigen::Vector3d(0, 0, 0.1 * nD))) - up.KF).norm(), 0.0, 1e-9);
+
+  const ObliqueLoads& uniform = plain.table()[0];  // J 0.5, no crossflow, without the field
+  EXPECT_GT(level.KF.x() / uniform.KF.x(), 1.005);
+  RecordProperty("KT_field_over_uniform", std::to_string(level.KF.x() / uniform.KF.x()));
+  RecordProperty("KFz_over_KT", std::to_string(level.KF.z() / level.KF.x()));
+  EXPECT_GT(level.KF.z(), 0.005 * level.KF.x());
+  EXPECT_GT(up.KF.z(), level.KF.z());
+  EXPECT_LT(sur.table()[0].KF.z(), level.KF.z());
+}

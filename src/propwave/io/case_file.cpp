@@ -395,10 +395,12 @@ StudyConfig read_case_file(const std::filesystem::path& path,
                      ? WakeScaling::ship_speed
                      : WakeScaling::advance_speed;
     const auto file = w->existing_path("file", "a wake-field CSV with columns r_R, theta_deg, ux_V (docs/case-file.md)");
-    // Only the blade solver sees the stream over the disc; the others take it at the hub.
-    if (cfg.solver_name != "vlm")
+    // The blade solver sees the stream over the disc, the surrogate builds its table in the
+    // field; the quasi-steady model takes the stream at the hub only.
+    if (cfg.solver_name != "vlm" && cfg.solver_name != "vlm-surrogate")
       w->fail("file", "\"" + file.string() + "\"",
-              "[solver] name = \"vlm\" (the solver \"" + cfg.solver_name + "\" takes the stream at the hub only and would not see the field)");
+              "[solver] name = \"vlm\" or \"vlm-surrogate\" (the solver \"" + cfg.solver_name +
+                  "\" takes the stream at the hub only and would not see the field)");
     wf.field = std::make_shared<WakeField>(read_wake_field_csv(file, wf.half_disc));
     wf.hub_ratio = cfg.propeller.geometry ? cfg.propeller.geometry->hub_ratio() : 0.0;
     w->finish();

@@ -69,11 +69,11 @@ void check_solver(const std::string& name, const Settings& settings) {
 }
 
 std::unique_ptr<PropellerSolver> make_solver(const std::string& name, const Settings& settings,
-                                             const PropellerModel& propeller) {
+                                             const PropellerModel& propeller, const SolverWake* wake) {
   check_solver(name, settings);
   if (name == "quasi-steady") return std::make_unique<QuasiSteadySolver>(settings);
   if (name == "vlm") return std::make_unique<VlmSolver>(settings, propeller);
-  if (name == "vlm-surrogate") return std::make_unique<VlmSurrogateSolver>(settings, propeller);
+  if (name == "vlm-surrogate") return std::make_unique<VlmSurrogateSolver>(settings, propeller, wake);
   unknown(name, settings);
 }
 

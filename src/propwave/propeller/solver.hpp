@@ -23,6 +23,7 @@
 namespace propwave {
 
 class PropellerGeometry;
+class WakeField;
 
 struct PropellerModel {
   std::string name;
@@ -78,13 +79,21 @@ class PropellerSolver {
   virtual SolverResult run(const SolverRequest& request) const = 0;
 };
 
+// A hull's wake field at the disc, for a solver that prepares something in it: the surrogate
+// builds its table in the field. The time-domain lattice needs none (it reads the field from
+// the request's inflow, kinematics/wake_field.hpp's HullWakeStream).
+struct SolverWake {
+  std::shared_ptr<const WakeField> field;
+  double hub_ratio = 0;  // the blades' annulus starts here
+};
+
 // Known solver names, for --help and error messages.
 std::vector<std::string> solver_names();
 // Builds the named solver for this propeller (a blade solver prepares its lattice, the
-// surrogate its table). Throws InputError naming settings.origin() for an unknown name, a bad
-// setting or a propeller the solver cannot use.
+// surrogate its table, in 'wake' when one is given). Throws InputError naming
+// settings.origin() for an unknown name, a bad setting or a propeller the solver cannot use.
 std::unique_ptr<PropellerSolver> make_solver(const std::string& name, const Settings& settings,
-                                             const PropellerModel& propeller);
+                                             const PropellerModel& propeller, const SolverWake* wake = nullptr);
 // Checks the name and the settings without building anything.
 void check_solver(const std::string& name, const Settings& settings);
 

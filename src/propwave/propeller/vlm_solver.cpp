@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "propwave/core/constants.hpp"
 #include "propwave/core/error.hpp"
 #include "propwave/core/parallel.hpp"
+#include "propwave/kinematics/wake_field.hpp"
 #include "propwave/propeller/geometry.hpp"
 
 namespace propwave {
@@ -65,14 +67,34 @@ SolverResult VlmSolver::run(const SolverRequest& rq) const {
   return std::move(o.result);
 }
 
-ObliqueLoads oblique_inflow(const VlmSolver& solver, const PropellerModel& model, double J, double mu,
-                            double n, const Water& water, double revolutions, double deg_per_step) {
-  const double D = model.diameter_m;
+namespace {
+// A stream plus a uniform velocity (the surrogate's table points in a wake field).
+class ShiftedStream final : public InflowField {
+ public:
+  ShiftedStream(const InflowField& base, Eigen::Vector3d du) : base_(base), du_(std::move(du)) {}
+  Eigen::Vector3d velocity(const Eigen::Vector3d& p, double t) const override { return base_.velocity(p, t) + du_; }
+  Eigen::Vector3d convection_velocity(const Eigen::Vector3d& p, double t) const override {
+    return base_.convection_velocity(p, t) + du_;
+  }
+
+ private:
+  const InflowField& base_;
+  Eigen::Vector3d du_;
+};
+
+PropellerKinematics spin_only(const PropellerModel& model, double n) {
   PropellerMotionSpec spec;
   spec.n_rps = n;
   spec.sense = model.sense;
-  const PropellerKinematics kin(spec);
-  const UniformStream inflow(Eigen::Vector3d(-J * n * D, -mu * n * D, 0.0));
+  return PropellerKinematics(spec);
+}
+
+// The time-domain lattice without motion in 'inflow' for 'revolutions' revolutions, the last
+// one averaged: loads in the shaft frame.
+ObliqueLoads last_revolution_means(const VlmSolver& solver, const PropellerModel& model, const PropellerKinematics& kin,
+                                   const InflowField& inflow, double J, double n, const Water& water,
+                                   double revolutions, double deg_per_step) {
+  const double D = model.diameter_m;
   const SolverRequest rq{model, kin, inflow, water, n, J * n * D, {revolutions / n, deg_per_step / (360.0 * n)}};
   const vlm::UnsteadyOutput out = solver.run_full(rq);
   const auto& h = out.result.history;
@@ -91,17 +113,70 @@ ObliqueLoads oblique_inflow(const VlmSolver& solver, const PropellerModel& model
   const double kt = water.density_kgpm3 * n * n * std::pow(D, 4);
   ObliqueLoads o;
   o.J = J;
-  o.crossflow = mu;
-  // The crossflow frame: y along the water's crossflow (-y of the shaft frame here).
-  const Eigen::Matrix3d to_cross = (Eigen::Matrix3d() << 1, 0, 0, 0, -1, 0, 0, 0, -1).finished();
-  o.KF = to_cross * F / (count * kt);
-  o.KM = to_cross * M / (count * kt * D);
+  o.KF = F / (count * kt);
+  o.KM = M / (count * kt * D);
   o.KT_blade_1P = 0.5 * (bmax - bmin) / kt;
   o.strip_circulation = out.strip_circulation_mean;
   return o;
 }
+}  // namespace
 
-VlmSurrogateSolver::VlmSurrogateSolver(const Settings& s, const PropellerModel& model) {
+ObliqueLoads oblique_inflow(const VlmSolver& solver, const PropellerModel& model, double J, double mu,
+                            double n, const Water& water, double revolutions, double deg_per_step) {
+  const double D = model.diameter_m;
+  const PropellerKinematics kin = spin_only(model, n);
+  const UniformStream inflow(Eigen::Vector3d(-J * n * D, -mu * n * D, 0.0));
+  ObliqueLoads o = last_revolution_means(solver, model, kin, inflow, J, n, water, revolutions, deg_per_step);
+  o.crossflow = mu;
+  // The crossflow frame: y along the water's crossflow (-y of the shaft frame here).
+  const Eigen::Matrix3d to_cross = (Eigen::Matrix3d() << 1, 0, 0, 0, -1, 0, 0, 0, -1).finished();
+  o.KF = to_cross * o.KF;
+  o.KM = to_cross * o.KM;
+  return o;
+}
+
+// The disc means of the surrogate in a wake field: a midpoint rule over the blades' annulus
+// (rings weighted by r, equal angles), and the field's own means by the same rule.
+struct VlmSurrogateSolver::DiscMeans {
+  std::shared_ptr<const WakeField> field;
+  double hub_ratio = 0;
+  std::vector<Eigen::Vector2d> yz;  // the points' shaft-frame (y, z) / R: y = -r sin theta, z = r cos theta
+  std::vector<double> weight;       // summing to 1
+  double axial = 0;                 // the mean of u_x / V
+  Eigen::Vector2d inplane{0, 0};    // the mean of (u_t e_t + u_r e_r) / V, shaft-frame (y, z)
+
+  DiscMeans(std::shared_ptr<const WakeField> f, double hub) : field(std::move(f)), hub_ratio(hub) {
+    constexpr int rings = 8, angles = 48;
+    double sum = 0;
+    for (int q = 0; q < rings; ++q) {
+      const double r = hub + (q + 0.5) * (1.0 - hub) / rings;
+      for (int a = 0; a < angles; ++a) {
+        const double t = two_pi * (a + 0.5) / angles;
+        yz.emplace_back(-r * std::sin(t), r * std::cos(t));
+        weight.push_back(r);
+        sum += r;
+        const Eigen::Vector3d u = field->ratios(r, t);
+        axial += r * u.x();
+        inplane += r * (u.y() * Eigen::Vector2d(-std::cos(t), -std::sin(t)) + u.z() * Eigen::Vector2d(-std::sin(t), std::cos(t)));
+      }
+    }
+    for (double& w : weight) w /= sum;
+    axial /= sum;
+    inplane /= sum;
+  }
+
+  // The disc mean of the water's velocity relative to the hub, shaft frame.
+  Eigen::Vector3d relative(const InflowField& inflow, const PropellerState& st, double t, double R) const {
+    Eigen::Vector3d m = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < yz.size(); ++i) {
+      const Eigen::Vector3d p = st.hub + st.shaft_to_ship * Eigen::Vector3d(0.0, R * yz[i].x(), R * yz[i].y());
+      m += weight[i] * inflow.velocity(p, t);
+    }
+    return st.shaft_to_ship.transpose() * (m - st.hub_velocity);
+  }
+};
+
+VlmSurrogateSolver::VlmSurrogateSolver(const Settings& s, const PropellerModel& model, const SolverWake* wake) {
   const double Jmin = s.get_double_in("J_min", 0.2, 0.0, 2.0), Jmax = s.get_double_in("J_max", 0.9, 0.0, 2.5);
   const double Jstep = s.get_double_in("J_step", 0.1, 0.01, 1.0);
   const double mumax = s.get_double_in("crossflow_max", 0.3, 0.0, 2.0);
@@ -111,15 +186,31 @@ VlmSurrogateSolver::VlmSurrogateSolver(const Settings& s, const PropellerModel& 
   const double nref = s.get_double_in("reference_n_rps", 12.0, 0.1, 1000.0);
   if (!(Jmax > Jmin)) throw InputError(s.origin(), s.where("J_max"), std::to_string(Jmax), "J_max > J_min");
   const VlmSolver solver(s, model);  // reads and checks the lattice settings
+  if (wake && wake->field) wake_ = std::make_shared<const DiscMeans>(wake->field, wake->hub_ratio);
   for (double J = Jmin; J <= Jmax + 1e-9; J += Jstep) J_.push_back(J);
-  for (int k = 0; k <= musteps; ++k) mu_.push_back(mumax * k / musteps);
+  for (int k = wake_ ? -musteps : 0; k <= musteps; ++k) mu_.push_back(mumax * k / musteps);
   const Water water = fresh_water(15.0);
+  const double D = model.diameter_m;
   // The table's points are independent runs of the (const, stateless) lattice: one per core.
   const std::size_t nm = mu_.size();
   table_.resize(J_.size() * nm);
   parallel_for(table_.size(), [&](std::size_t i) {
-    table_[i] = oblique_inflow(solver, model, J_[i / nm], mu_[i % nm], nref, water, revs, dps);
+    const double J = J_[i / nm], mu = mu_[i % nm];
+    if (!wake_) {
+      table_[i] = oblique_inflow(solver, model, J, mu, nref, water, revs, dps);
+      return;
+    }
+    const PropellerKinematics kin = spin_only(model, nref);
+    const HullWakeStream field(wake_->field, J * nref * D / wake_->axial, J * nref * D, 0.5 * D, wake_->hub_ratio, kin,
+                               std::nullopt);
+    const ShiftedStream stream(field, Eigen::Vector3d(0.0, 0.0, mu * nref * D));
+    table_[i] = last_revolution_means(solver, model, kin, stream, J, nref, water, revs, dps);
+    table_[i].crossflow = mu;
   });
+}
+
+double VlmSurrogateSolver::field_disc_mean_axial() const {
+  return wake_ ? wake_->axial : std::numeric_limits<double>::quiet_NaN();
 }
 
 ObliqueLoads VlmSurrogateSolver::lookup(double J, double mu) const {
@@ -155,16 +246,30 @@ SolverResult VlmSurrogateSolver::run(const SolverRequest& rq) const {
   const double kt = rho * n * n * std::pow(D, 4);
   SolverResult out;
   auto& h = out.history;
-  std::size_t outside = 0;
+  std::size_t outside = 0, lateral = 0;
+  constexpr double eps = 1e-9;  // a point on the table's edge is in it
   for (std::size_t i = 0; i <= rq.time.steps(); ++i) {
     const double t = std::min(static_cast<double>(i) * rq.time.dt_s, rq.time.t_end_s);
     const PropellerState st = rq.kinematics.at(t);
+    h.t.push_back(t);
+    if (wake_) {
+      // The field's own means at this J are part of the table's point; the rest is the crossflow.
+      const Eigen::Vector3d rel = wake_->relative(rq.inflow, st, t, 0.5 * D) / (n * D);
+      const double J = -rel.x();
+      const Eigen::Vector2d mu = Eigen::Vector2d(rel.y(), rel.z()) - J * wake_->inplane / wake_->axial;
+      if (std::abs(mu.x()) > 1e-6) ++lateral;
+      if (J < J_.front() - eps || J > J_.back() + eps || mu.y() < mu_.front() - eps || mu.y() > mu_.back() + eps) ++outside;
+      const ObliqueLoads o = lookup(J, mu.y());
+      h.force.push_back(o.KF * kt);
+      h.moment.push_back(o.KM * kt * D);
+      continue;
+    }
     const Eigen::Vector3d rel_ship = rq.inflow.velocity(st.hub, t) - st.hub_velocity;
     const Eigen::Vector3d rel = st.shaft_to_ship.transpose() * rel_ship;  // shaft frame
     const double J = -rel.x() / (n * D);
     const Eigen::Vector2d c(rel.y(), rel.z());
     const double mu = c.norm() / (n * D);
-    if (J < J_.front() || J > J_.back() || mu > mu_.back()) ++outside;
+    if (J < J_.front() - eps || J > J_.back() + eps || mu > mu_.back() + eps) ++outside;
     const ObliqueLoads o = lookup(J, mu);
     // Crossflow frame -> shaft frame: y_c along the crossflow direction c.
     const Eigen::Vector2d ey = mu > 1e-12 ? Eigen::Vector2d(c / c.norm()) : Eigen::Vector2d(1, 0);
@@ -172,12 +277,14 @@ SolverResult VlmSurrogateSolver::run(const SolverRequest& rq) const {
     auto to_shaft = [&](const Eigen::Vector3d& v) {
       return Eigen::Vector3d(v.x(), v.y() * ey.x() + v.z() * ez.x(), v.y() * ey.y() + v.z() * ez.y());
     };
-    h.t.push_back(t);
     h.force.push_back(to_shaft(o.KF) * kt);
     h.moment.push_back(to_shaft(o.KM) * kt * D);
   }
   out.diagnostics["samples_outside_table"] = static_cast<double>(outside);
   if (outside > 0) out.warnings.push_back(std::to_string(outside) + " samples outside the surrogate table (linear extrapolation)");
+  if (lateral > 0)
+    out.warnings.push_back(std::to_string(lateral) +
+                           " samples with a lateral crossflow, which the surrogate's table in a wake field does not hold (taken as zero)");
   return out;
 }
 

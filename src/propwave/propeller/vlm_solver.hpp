@@ -4,6 +4,9 @@
 //  * "vlm": the time-domain lattice (vlm/unsteady.hpp) driven by the case's kinematics.
 //  * "vlm-surrogate": a table of the lattice's mean response over the axial advance ratio and
 //    the crossflow ratio, evaluated instant by instant from the relative inflow at the hub.
+//    Built in a hull's wake field (SolverWake), its table holds the lattice in the field
+//    plus a uniform vertical crossflow, and the instant's advance and crossflow ratios are
+//    the disc means of the relative inflow (VlmSurrogateSolver below).
 //
 // Settings ([solver.settings]):
 //   key               meaning                                             default
@@ -26,6 +29,7 @@
 // vlm-surrogate adds:
 //   J_min, J_max, J_step       axial advance ratios of the table          0.2, 0.9, 0.1
 //   crossflow_max, crossflow_steps  crossflow ratio V_c/(nD) range        0.3, 3
+//                     (in a wake field: -max to +max along the shaft's z, steps each side)
 //   revolutions                oblique-flow run length per table point    6
 //   degrees_per_step           time step of the table runs                6
 //   reference_n_rps            shaft rate of the table runs               12
@@ -74,17 +78,37 @@ ObliqueLoads oblique_inflow(const VlmSolver& solver, const PropellerModel& model
                             double crossflow, double n_rps, const Water& water, double revolutions,
                             double degrees_per_step);
 
+// The table, and the disc means it is read with in a wake field.
+//  * Uniform stream: table points are oblique_inflow runs (crossflow ratio 0 to max, loads in
+//    the crossflow frame); an instant's J and crossflow are the relative inflow at the hub.
+//  * In a wake field: a table point (J, mu) is the lattice in the field scaled so that the
+//    disc-mean axial velocity is J n D, plus a uniform crossflow mu n D along the shaft's +z
+//    (mu from -max to +max: the field is not symmetric), loads in the shaft frame. An
+//    instant's J is the disc mean of the relative inflow's axial velocity, its mu the disc mean
+//    of the vertical velocity less the field's own at that J; both disc means by the same
+//    quadrature (DiscQuadrature in the .cpp) as the field's, so that a table point's own
+//    stream reads back as that point. The case's field is held at its speed V while the
+//    table's scales with J: the difference is the field's non-uniform part times the
+//    instant's relative change of J (a few per cent in a seaway). A lateral crossflow (none in
+//    head seas) is not in the table: it is taken as zero and counted in a warning.
 class VlmSurrogateSolver final : public PropellerSolver {
  public:
-  VlmSurrogateSolver(const Settings& settings, const PropellerModel& model);
+  VlmSurrogateSolver(const Settings& settings, const PropellerModel& model, const SolverWake* wake = nullptr);
   std::string name() const override { return "vlm-surrogate"; }
   SolverResult run(const SolverRequest& request) const override;
   const std::vector<ObliqueLoads>& table() const { return table_; }
+  // Crossflow frame (uniform stream) or shaft frame (in a wake field, mu signed along +z).
   ObliqueLoads lookup(double J, double crossflow) const;
+  bool in_wake_field() const { return wake_ != nullptr; }
+  // In a wake field: the field's disc mean of u_x / V by the table's quadrature, which sets a
+  // table point's field speed (J n D over it); NaN in a uniform stream.
+  double field_disc_mean_axial() const;
 
  private:
+  struct DiscMeans;
   std::vector<double> J_, mu_;
   std::vector<ObliqueLoads> table_;  // J-major
+  std::shared_ptr<const DiscMeans> wake_;  // in a wake field only
 };
 
 }  // namespace propwave

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <exception>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "propwave/core/parallel.hpp"
@@ -16,7 +17,9 @@ StudyResult run_study(const StudyConfig& cfg, const RunOptions& opt, CaseStore& 
   res.waves = evaluate_wave_cases(cfg);
   res.specs = expand_matrix(cfg, res.waves);
   res.cases.resize(res.specs.size());
-  const auto solver = make_solver(cfg.solver_name, cfg.solver_settings, cfg.propeller);
+  std::optional<SolverWake> wake;
+  if (cfg.wake_field) wake = SolverWake{cfg.wake_field->field, cfg.wake_field->hub_ratio};
+  const auto solver = make_solver(cfg.solver_name, cfg.solver_settings, cfg.propeller, wake ? &*wake : nullptr);
 
   std::mutex mu;
   std::size_t done = 0;
