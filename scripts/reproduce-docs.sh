@@ -81,5 +81,10 @@ $B run examples/kcs_kp505/vlm.toml --out $out/vlm_wake --jobs 0 -q --format csv 
    --set 'waves.H_over_lambda=["1/60"]' --set wake_field.file=../wakes/synthetic_single_screw.csv \
    --set wake_field.half_disc=true > docs/results/summary_vlm_wake.csv
 cp $out/vlm_wake/figures/wake_field.png docs/figures/wake_field.png
+# The surrogate built in the same field (docs/validation.md, "The surrogate", "In the hull's wake field").
+$B run examples/kcs_kp505/vlm_surrogate.toml --out $out/vlm_surrogate_wake --jobs 0 -q --no-figures --format csv \
+   --set 'waves.lambda_over_L=[1.15]' --set 'waves.H_over_lambda=["1/60"]' \
+   --set wake_field.file=../wakes/synthetic_single_screw.csv --set wake_field.half_disc=true \
+   > docs/results/summary_vlm_surrogate_wake.csv
 # The OpenFOAM runs (docs/cfd.md) are separate: scripts/cfd-validation.sh (hours).
 echo "docs/results and docs/figures updated"

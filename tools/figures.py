@@ -213,8 +213,19 @@ def fig_wake_field(d, meta, rows, outdir):
     # Seen from behind looking forward: starboard (theta = 90 deg) to the right, the top up.
     X = [[r * math.sin(t) for t in th] for r in radii]
     Y = [[r * math.cos(t) for t in th] for r in radii]
-    fig, axs = plt.subplots(1, 2, figsize=(11, 4.8))
-    ax = axs[0]
+    # The key blade's thrust, where the solver has blades (the time-domain lattice).
+    last, r0 = [], None
+    pick = [r for r in rows if r["motion"] == "none"] or rows
+    if pick:
+        r0 = pick[0]
+        path = os.path.join(d, "timeseries", r0["case"] + ".csv")
+        if os.path.exists(path):
+            ts = read_csv(path)
+            if ts and "T_blade_1" in ts[0]:
+                t_end = ts[-1]["t"]
+                last = [s for s in ts if s["t"] >= t_end - 1.0 / r0["n"]]
+    fig, axs = plt.subplots(1, 2 if last else 1, figsize=(11, 4.8) if last else (6, 4.8), squeeze=False)
+    ax = axs[0][0]
     if len(radii) > 1:
         cs = ax.contourf(X, Y, ux, levels=16, cmap="viridis")
         fig.colorbar(cs, ax=ax, label="$u_x/V$ (axial, aft)")
@@ -238,24 +249,16 @@ def fig_wake_field(d, meta, rows, outdir):
     ax.set_xlabel("port  <-  r/R  ->  starboard   (seen from behind, looking forward)")
     ax.set_ylabel("r/R, up")
     ax.set_title(f"Wake field (disc mean $u_x/V$ = {w['disc_mean_ux_V']:.3f}, scaled to {w['scaling']})", fontsize=9)
-    ax = axs[1]
-    pick = [r for r in rows if r["motion"] == "none"] or rows
-    if pick:
-        r0 = pick[0]
-        path = os.path.join(d, "timeseries", r0["case"] + ".csv")
-        if os.path.exists(path):
-            ts = read_csv(path)
-            if ts and "T_blade_1" in ts[0]:
-                t_end = ts[-1]["t"]
-                last = [s for s in ts if s["t"] >= t_end - 1.0 / r0["n"]]
-                ang = [(360.0 * r0["n"] * s["t"] - 90.0) % 360.0 for s in last]
-                order = sorted(range(len(ang)), key=lambda i: ang[i])
-                ax.plot([ang[i] for i in order], [last[i]["T_blade_1"] for i in order], "k.-", ms=3, lw=0.8)
-                ax.set_xlabel("key blade's angle theta [deg] (0 top, 90 starboard)")
-                ax.set_ylabel("thrust of blade 1 [N]")
-                ax.set_xticks(range(0, 361, 90))
-                ax.set_title(f"Blade 1 over the last revolution, case {r0['case']}", fontsize=9)
-                ax.grid(alpha=0.3)
+    if last:
+        ax = axs[0][1]
+        ang = [(360.0 * r0["n"] * s["t"] - 90.0) % 360.0 for s in last]
+        order = sorted(range(len(ang)), key=lambda i: ang[i])
+        ax.plot([ang[i] for i in order], [last[i]["T_blade_1"] for i in order], "k.-", ms=3, lw=0.8)
+        ax.set_xlabel("key blade's angle theta [deg] (0 top, 90 starboard)")
+        ax.set_ylabel("thrust of blade 1 [N]")
+        ax.set_xticks(range(0, 361, 90))
+        ax.set_title(f"Blade 1 over the last revolution, case {r0['case']}", fontsize=9)
+        ax.grid(alpha=0.3)
     save(fig, outdir, "wake_field.png")
 
 

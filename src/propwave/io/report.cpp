@@ -144,7 +144,9 @@ std::string report_markdown(const StudyConfig& cfg, const StudyResult& res,
   md += figure(figs, "kt_vs_steepness.png", "Mean KT, 10KQ and eta versus steepness H/lambda per motion configuration");
   md += figure(figs, "amplitudes.png", "Encounter-rate amplitudes of KT and 10KQ");
   md += figure(figs, "timeseries.png", "Motion and force time histories of one case");
-  md += figure(figs, "wake_field.png", "The hull's wake field seen from behind, and blade 1's thrust over a revolution in it");
+  md += figure(figs, "wake_field.png",
+               cfg.solver_name == "vlm" ? "The hull's wake field seen from behind, and blade 1's thrust over a revolution in it"
+                                        : "The hull's wake field seen from behind");
   if (!figure_note.empty()) md += "> " + figure_note + "\n\n";
 
   std::vector<std::string> warnings;
