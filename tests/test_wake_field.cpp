@@ -289,22 +289,6 @@ TEST(VlmInWake, WakeFieldsLoadTheBladesAsTheirStreamsDo) {
   EXPECT_NEAR(blade[1].phase_lag, pi, 0.5);
 }
 
-namespace {
-// A stream plus a uniform velocity.
-class PlusUniform final : public InflowField {
- public:
-  PlusUniform(const InflowField& base, Eigen::Vector3d du) : base_(base), du_(std::move(du)) {}
-  Eigen::Vector3d velocity(const Eigen::Vector3d& p, double t) const override { return base_.velocity(p, t) + du_; }
-  Eigen::Vector3d convection_velocity(const Eigen::Vector3d& p, double t) const override {
-    return base_.convection_velocity(p, t) + du_;
-  }
-
- private:
-  const InflowField& base_;
-  Eigen::Vector3d du_;
-};
-}  // namespace
-
 // The surrogate built in a wake field (the illustrative single-screw field of examples/wakes/):
 // its table holds the field plus a signed vertical crossflow, and a case's stream that is one
 // of its points reads back as that point, at another shaft rate too (the table is
@@ -350,7 +334,7 @@ TEST(VlmSurrogateInWake, ReadsItsTablePointsBackAndSeesTheField) {
   const ObliqueLoads& level = sur.table()[1];  // J 0.5, no crossflow
   const ObliqueLoads& up = sur.table()[2];     // J 0.5, 0.1 n D up
   EXPECT_NEAR((last_force(stream) - level.KF).norm(), 0.0, 1e-9);
-  EXPECT_NEAR((last_force(PlusUniform(stream, Eigen::Vector3d(0, 0, 0.1 * nD))) - up.KF).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((last_force(ShiftedStream(stream, Eigen::Vector3d(0, 0, 0.1 * nD))) - up.KF).norm(), 0.0, 1e-9);
 
   const ObliqueLoads& uniform = plain.table()[0];  // J 0.5, no crossflow, without the field
   EXPECT_GT(level.KF.x() / uniform.KF.x(), 1.005);

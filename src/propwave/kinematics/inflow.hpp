@@ -5,6 +5,7 @@
 // of it: kinematics/wake_field.hpp.
 #include <Eigen/Core>
 #include <optional>
+#include <utility>
 
 #include "propwave/waves/regular_wave.hpp"
 
@@ -28,6 +29,21 @@ class UniformStream final : public InflowField {
 
  private:
   Eigen::Vector3d u_;
+};
+
+// Another stream plus a uniform velocity du (the surrogate's table points in a wake field: the
+// field plus a crossflow). Holds a reference: 'base' must outlive it.
+class ShiftedStream final : public InflowField {
+ public:
+  ShiftedStream(const InflowField& base, Eigen::Vector3d du) : base_(base), du_(std::move(du)) {}
+  Eigen::Vector3d velocity(const Eigen::Vector3d& p, double t) const override { return base_.velocity(p, t) + du_; }
+  Eigen::Vector3d convection_velocity(const Eigen::Vector3d& p, double t) const override {
+    return base_.convection_velocity(p, t) + du_;
+  }
+
+ private:
+  const InflowField& base_;
+  Eigen::Vector3d du_;
 };
 
 class StreamWithWaves final : public InflowField {

@@ -68,20 +68,6 @@ SolverResult VlmSolver::run(const SolverRequest& rq) const {
 }
 
 namespace {
-// A stream plus a uniform velocity (the surrogate's table points in a wake field).
-class ShiftedStream final : public InflowField {
- public:
-  ShiftedStream(const InflowField& base, Eigen::Vector3d du) : base_(base), du_(std::move(du)) {}
-  Eigen::Vector3d velocity(const Eigen::Vector3d& p, double t) const override { return base_.velocity(p, t) + du_; }
-  Eigen::Vector3d convection_velocity(const Eigen::Vector3d& p, double t) const override {
-    return base_.convection_velocity(p, t) + du_;
-  }
-
- private:
-  const InflowField& base_;
-  Eigen::Vector3d du_;
-};
-
 PropellerKinematics spin_only(const PropellerModel& model, double n) {
   PropellerMotionSpec spec;
   spec.n_rps = n;
