@@ -5,6 +5,7 @@
 #include <map>
 
 #include "propwave/core/constants.hpp"
+#include "propwave/core/error.hpp"
 #include "propwave/io/case_file.hpp"
 #include "propwave/io/results.hpp"
 #include "propwave/propeller/quasi_steady.hpp"
@@ -149,6 +150,17 @@ TEST(StudyRunner, ResumeSkipsFinishedCasesAndRerunsChangedInputs) {
   opt.fingerprint = "B";  // inputs changed
   (void)run_study(cfg, opt, store, p3);
   EXPECT_EQ(p3.ran, 4);
+
+  // With every case kept the solver is not prepared (the surrogate's table is not rebuilt):
+  // a blade solver without a blade, which could not be built, is not asked to be.
+  StudyConfig blade = cfg;
+  blade.solver_name = "vlm";
+  CountingProgress p4;
+  const StudyResult kept = run_study(blade, opt, store, p4);
+  EXPECT_EQ(p4.kept, 4);
+  EXPECT_DOUBLE_EQ(kept.cases[0].KT_mean, first.cases[0].KT_mean);
+  opt.fingerprint = "C";
+  EXPECT_THROW((void)run_study(blade, opt, store, p4), InputError);
 }
 
 TEST(Results, CaseRecordRoundTripsThroughJson) {

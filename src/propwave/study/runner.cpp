@@ -17,10 +17,6 @@ StudyResult run_study(const StudyConfig& cfg, const RunOptions& opt, CaseStore& 
   res.waves = evaluate_wave_cases(cfg);
   res.specs = expand_matrix(cfg, res.waves);
   res.cases.resize(res.specs.size());
-  std::optional<SolverWake> wake;
-  if (cfg.wake_field) wake = SolverWake{cfg.wake_field->field, cfg.wake_field->hub_ratio};
-  const auto solver = make_solver(cfg.solver_name, cfg.solver_settings, cfg.propeller, wake ? &*wake : nullptr);
-
   std::mutex mu;
   std::size_t done = 0;
   std::vector<std::size_t> todo;
@@ -36,6 +32,13 @@ StudyResult run_study(const StudyConfig& cfg, const RunOptions& opt, CaseStore& 
       todo.push_back(i);
     }
   }
+
+  // The solver is prepared only when a case needs it: a resumed study whose cases are all done
+  // does not rebuild the surrogate's table.
+  if (todo.empty()) return res;
+  std::optional<SolverWake> wake;
+  if (cfg.wake_field) wake = SolverWake{cfg.wake_field->field, cfg.wake_field->hub_ratio};
+  const auto solver = make_solver(cfg.solver_name, cfg.solver_settings, cfg.propeller, wake ? &*wake : nullptr);
 
   std::atomic<std::size_t> next{0};
   std::atomic<bool> failed{false};
