@@ -86,7 +86,7 @@ ObliqueLoads oblique_inflow(const VlmSolver& solver, const PropellerModel& model
 //    (mu from -max to +max: the field is not symmetric), loads in the shaft frame. An
 //    instant's J is the disc mean of the relative inflow's axial velocity, its mu the disc mean
 //    of the vertical velocity less the field's own at that J; both disc means by the same
-//    quadrature (DiscQuadrature in the .cpp) as the field's, so that a table point's own
+//    quadrature (DiscMeans in the .cpp) as the field's, so that a table point's own
 //    stream reads back as that point. The case's field is held at its speed V while the
 //    table's scales with J: the difference is the field's non-uniform part times the
 //    instant's relative change of J (a few per cent in a seaway). A lateral crossflow (none in
