@@ -669,8 +669,16 @@ TEST(VlmSurrogate, ReproducesItsTableNodes) {
   ASSERT_FALSE(r.history.t.empty());
   const double kt = 1.0 / (fresh_water(15).density_kgpm3 * n * n * std::pow(D, 4));
   EXPECT_NEAR(r.history.thrust().back() * kt, node.KF.x(), 1e-9);
+  // Between the crossflow nodes 0 and 0.2: the thrust, even in the crossflow, linear in its
+  // square (a quarter of the way at 0.1); the side force, which grows as the crossflow, linear
+  // in it (half-way).
   const ObliqueLoads mid = sur.lookup(0.5, 0.1);
-  EXPECT_NEAR(mid.KF.x(), 0.5 * (sur.table()[0].KF.x() + sur.table()[1].KF.x()), 1e-12);
+  const ObliqueLoads& n0 = sur.table()[0];
+  const ObliqueLoads& n1 = sur.table()[1];
+  EXPECT_NEAR(mid.KF.x(), n0.KF.x() + 0.25 * (n1.KF.x() - n0.KF.x()), 1e-12);
+  EXPECT_NEAR(mid.KM.x(), n0.KM.x() + 0.25 * (n1.KM.x() - n0.KM.x()), 1e-12);
+  EXPECT_NEAR(mid.KF.y(), 0.5 * (n0.KF.y() + n1.KF.y()), 1e-12);
+  EXPECT_GT(std::abs(n1.KF.y()), 1e-3);
 }
 
 // The far wake's held velocity must not make a step-rate sawtooth (it did, +-6 %, while the

@@ -1,6 +1,7 @@
 #include "propwave/propeller/vlm_solver.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -175,6 +176,7 @@ VlmSurrogateSolver::VlmSurrogateSolver(const Settings& s, const PropellerModel& 
   if (wake && wake->field) wake_ = std::make_shared<const DiscMeans>(wake->field, wake->hub_ratio);
   for (double J = Jmin; J <= Jmax + 1e-9; J += Jstep) J_.push_back(J);
   for (int k = wake_ ? -musteps : 0; k <= musteps; ++k) mu_.push_back(mumax * k / musteps);
+  for (double m : mu_) mu2_.push_back(m * m);
   const Water water = fresh_water(15.0);
   const double D = model.diameter_m;
   // The table's points are independent runs of the (const, stateless) lattice: one per core.
@@ -199,31 +201,84 @@ double VlmSurrogateSolver::field_disc_mean_axial() const {
   return wake_ ? wake_->axial : std::numeric_limits<double>::quiet_NaN();
 }
 
+namespace {
+// Interpolation weights on a grid: up to three nodes and their weights.
+struct Stencil {
+  std::array<std::size_t, 3> node{0, 0, 0};
+  std::array<double, 3> weight{1, 0, 0};
+  std::size_t size = 1;
+};
+
+// Linear between the bracketing nodes (extrapolated outside) of g at x.
+Stencil linear(const std::vector<double>& g, double x) {
+  Stencil s;
+  if (g.size() == 1) return s;
+  auto it = std::upper_bound(g.begin(), g.end(), x);
+  const std::size_t i = it == g.begin() ? 0 : std::min<std::size_t>(static_cast<std::size_t>(it - g.begin()) - 1, g.size() - 2);
+  const double w = (x - g[i]) / (g[i + 1] - g[i]);
+  s.node = {i, i + 1, 0};
+  s.weight = {1 - w, w, 0};
+  s.size = 2;
+  return s;
+}
+
+// Lagrange's quadratic through the three nodes nearest x (linear on a grid of two).
+Stencil quadratic(const std::vector<double>& g, double x) {
+  if (g.size() < 3) return linear(g, x);
+  const Stencil b = linear(g, x);
+  std::size_t first = b.node[0];
+  if (first > 0 && (first + 2 >= g.size() || x - g[first] < g[first + 1] - x)) --first;
+  first = std::min(first, g.size() - 3);
+  Stencil s;
+  s.size = 3;
+  for (std::size_t a = 0; a < 3; ++a) {
+    s.node[a] = first + a;
+    double w = 1;
+    for (std::size_t c = 0; c < 3; ++c)
+      if (c != a) w *= (x - g[first + c]) / (g[first + a] - g[first + c]);
+    s.weight[a] = w;
+  }
+  return s;
+}
+}  // namespace
+
 ObliqueLoads VlmSurrogateSolver::lookup(double J, double mu) const {
-  auto bracket = [](const std::vector<double>& g, double x, std::size_t& i, double& w) {
-    if (g.size() == 1) { i = 0; w = 0; return; }
-    auto it = std::upper_bound(g.begin(), g.end(), x);
-    i = it == g.begin() ? 0 : std::min<std::size_t>(static_cast<std::size_t>(it - g.begin()) - 1, g.size() - 2);
-    w = (x - g[i]) / (g[i + 1] - g[i]);  // linear extrapolation outside
-  };
-  std::size_t i, k;
-  double wi, wk;
-  bracket(J_, J, i, wi);
-  bracket(mu_, mu, k, wk);
+  // In J: linear. In the crossflow:
+  //  * a uniform stream: the axisymmetric propeller's thrust and torque are even in the
+  //    crossflow, K(mu) = K(-mu), so they are interpolated linearly in mu^2 (exact for
+  //    a + b mu^2; linear in mu, a curve of mu^2 is over-read between the nodes, by a (dmu)^2/4
+  //    at the middle); the side forces and moments in the crossflow frame and the 1P thrust
+  //    grow as |mu| and are interpolated linearly in mu.
+  //  * a wake field: no symmetry (the field's own crossflow adds to mu); every quantity by
+  //    Lagrange's quadratic through the three nearest crossflow nodes.
+  const Stencil sj = linear(J_, J);
+  Stencil even, odd;
+  if (wake_) {
+    even = odd = quadratic(mu_, mu);
+  } else {
+    even = linear(mu2_, mu * mu);
+    odd = linear(mu_, mu);
+  }
   const std::size_t nm = mu_.size();
-  auto at = [&](std::size_t a, std::size_t b) -> const ObliqueLoads& { return table_[a * nm + b]; };
+  auto blend = [&](const Stencil& sm, auto get) -> decltype(get(table_[0])) {
+    decltype(get(table_[0])) sum = 0.0 * get(table_[0]);
+    for (std::size_t a = 0; a < sj.size; ++a)
+      for (std::size_t b = 0; b < sm.size; ++b)
+        sum += sj.weight[a] * sm.weight[b] * get(table_[sj.node[a] * nm + sm.node[b]]);
+    return sum;
+  };
   ObliqueLoads o;
   o.J = J;
   o.crossflow = mu;
-  const std::size_t k1 = nm > 1 ? k + 1 : k, i1 = J_.size() > 1 ? i + 1 : i;
-  // The return type is the value's (Vector3d or double), so that no Eigen expression that
-  // refers to the temporaries below outlives them.
-  auto blend = [&](auto get) -> decltype(get(at(0, 0))) {
-    return (1 - wi) * ((1 - wk) * get(at(i, k)) + wk * get(at(i, k1))) + wi * ((1 - wk) * get(at(i1, k)) + wk * get(at(i1, k1)));
-  };
-  o.KF = blend([](const ObliqueLoads& x) { return x.KF; });
-  o.KM = blend([](const ObliqueLoads& x) { return x.KM; });
-  o.KT_blade_1P = blend([](const ObliqueLoads& x) { return x.KT_blade_1P; });
+  // The return types are the values' (Vector3d or double), so that no Eigen expression that
+  // refers to a temporary outlives it.
+  const Eigen::Vector3d F_even = blend(even, [](const ObliqueLoads& x) -> Eigen::Vector3d { return x.KF; });
+  const Eigen::Vector3d M_even = blend(even, [](const ObliqueLoads& x) -> Eigen::Vector3d { return x.KM; });
+  o.KF = blend(odd, [](const ObliqueLoads& x) -> Eigen::Vector3d { return x.KF; });
+  o.KM = blend(odd, [](const ObliqueLoads& x) -> Eigen::Vector3d { return x.KM; });
+  o.KF.x() = F_even.x();
+  o.KM.x() = M_even.x();
+  o.KT_blade_1P = blend(odd, [](const ObliqueLoads& x) -> double { return x.KT_blade_1P; });
   return o;
 }
 

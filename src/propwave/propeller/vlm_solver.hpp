@@ -106,7 +106,7 @@ class VlmSurrogateSolver final : public PropellerSolver {
 
  private:
   struct DiscMeans;
-  std::vector<double> J_, mu_;
+  std::vector<double> J_, mu_, mu2_;  // mu2_: the crossflow nodes squared
   std::vector<ObliqueLoads> table_;  // J-major
   std::shared_ptr<const DiscMeans> wake_;  // in a wake field only
 };
