@@ -343,4 +343,11 @@ TEST(VlmSurrogateInWake, ReadsItsTablePointsBackAndSeesTheField) {
   EXPECT_GT(level.KF.z(), 0.005 * level.KF.x());
   EXPECT_GT(up.KF.z(), level.KF.z());
   EXPECT_LT(sur.table()[0].KF.z(), level.KF.z());
+
+  // Between the crossflow nodes, Lagrange's quadratic through -0.1, 0 and +0.1 (weights
+  // -1/8, 3/4, 3/8 at 0.05): the field breaks the symmetry that the uniform stream's reading uses.
+  const ObliqueLoads q = sur.lookup(0.5, 0.05);
+  const ObliqueLoads& down = sur.table()[0];
+  EXPECT_NEAR(q.KF.x(), -0.125 * down.KF.x() + 0.75 * level.KF.x() + 0.375 * up.KF.x(), 1e-12);
+  EXPECT_NEAR(q.KF.z(), -0.125 * down.KF.z() + 0.75 * level.KF.z() + 0.375 * up.KF.z(), 1e-12);
 }
