@@ -19,7 +19,7 @@ StudyResult run_study(const StudyConfig& cfg, const RunOptions& opt, CaseStore& 
   res.cases.resize(res.specs.size());
   std::mutex mu;
   std::size_t done = 0;
-  std::vector<std::size_t> todo;
+  std::vector<std::size_t> pending;
   for (std::size_t i = 0; i < res.specs.size(); ++i) {
     const std::string fp = opt.fingerprint + "/" + res.specs[i].id;
     std::optional<CaseSummary> prior;
@@ -29,13 +29,13 @@ StudyResult run_study(const StudyConfig& cfg, const RunOptions& opt, CaseStore& 
       ++res.skipped;
       progress.case_done(res.cases[i], ++done, res.specs.size(), true);
     } else {
-      todo.push_back(i);
+      pending.push_back(i);
     }
   }
 
   // The solver is prepared only when a case needs it: a resumed study whose cases are all done
   // does not rebuild the surrogate's table.
-  if (todo.empty()) return res;
+  if (pending.empty()) return res;
   std::optional<SolverWake> wake;
   if (cfg.wake_field) wake = SolverWake{cfg.wake_field->field, cfg.wake_field->hub_ratio};
   const auto solver = make_solver(cfg.solver_name, cfg.solver_settings, cfg.propeller, wake ? &*wake : nullptr);
@@ -46,8 +46,8 @@ StudyResult run_study(const StudyConfig& cfg, const RunOptions& opt, CaseStore& 
   auto worker = [&] {
     while (!failed) {
       const std::size_t k = next++;
-      if (k >= todo.size()) return;
-      const std::size_t i = todo[k];
+      if (k >= pending.size()) return;
+      const std::size_t i = pending[k];
       try {
         const CaseSpec& spec = res.specs[i];
         CaseResult r = run_case(cfg, res.waves[spec.wave_index], spec, *solver);
@@ -62,7 +62,7 @@ StudyResult run_study(const StudyConfig& cfg, const RunOptions& opt, CaseStore& 
       }
     }
   };
-  const int jobs = std::max(1, std::min<int>(opt.jobs, static_cast<int>(todo.size())));
+  const int jobs = std::max(1, std::min<int>(opt.jobs, static_cast<int>(pending.size())));
   if (jobs == 1) {
     worker();
   } else {
