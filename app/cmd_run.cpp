@@ -20,7 +20,8 @@ Action add_run(CLI::App& app) {
       "run",
       "Run every case of a study (wave length x steepness x motion configuration) and write\n"
       "DIR/summary.csv, summary.json, selfprop.csv, openwater.csv, timeseries/<case>.csv,\n"
-      "cases/<case>.json and report.md with figures/. Prints the summary.");
+      "cases/<case>.json and report.md with figures/ (and surrogate_table.csv with\n"
+      "vlm-surrogate). Prints the summary.");
   struct Opts {
     std::string file, out = "out", format = "table";
     std::vector<std::string> overrides;

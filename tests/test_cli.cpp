@@ -804,6 +804,19 @@ TEST(Cli, VlmSurrogateStudyInTheHullsWakeField) {
   EXPECT_NEAR(c0.at("Fz_mean_N").get<double>(), 0.0, 1e-6);
   EXPECT_GT(c1.at("Fz_mean_N").get<double>(), 0.005 * c1.at("T_mean_N").get<double>());
   EXPECT_GT(c1.at("KT_mean").get<double>(), c0.at("KT_mean").get<double>());
+
+  // The table is in the study's folder: J 0.3 and 0.5 by the crossflow 0 and 0.2 in the uniform
+  // stream (loads in the crossflow frame), by -0.2, 0 and 0.2 up in the field (the shaft frame).
+  const auto t0 = propwave::io::read_csv(d / "o0/surrogate_table.csv");
+  const auto t1 = propwave::io::read_csv(d / "o1/surrogate_table.csv");
+  EXPECT_EQ(t0.column("crossflow"), (std::vector<double>{0.0, 0.2, 0.0, 0.2}));
+  EXPECT_TRUE(t0.has_column("KFy_c"));
+  EXPECT_EQ(t1.column("crossflow_z"), (std::vector<double>{-0.2, 0.0, 0.2, -0.2, 0.0, 0.2}));
+  EXPECT_NEAR(t1.column("J")[3], 0.5, 1e-12);
+  const auto Fz = t1.column("KFz");
+  EXPECT_LT(Fz[0], Fz[1]);  // more upflow, more vertical force
+  EXPECT_LT(Fz[1], Fz[2]);
+  EXPECT_GT(Fz[1], 0.0);    // the field's own upflow
 }
 
 // A wake field needs the blade solver and a sound table, and the CFD case does not take one.

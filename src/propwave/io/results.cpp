@@ -252,6 +252,12 @@ void write_study_tables(const std::filesystem::path& dir, const StudyConfig& cfg
   write_file_atomic(dir / "summary.csv", render(summary, OutputFormat::csv));
   write_file_atomic(dir / "selfprop.csv", render(selfprop_table(res.waves), OutputFormat::csv));
   write_file_atomic(dir / "openwater.csv", render(open_water_table(cfg.propeller.open_water), OutputFormat::csv));
+  for (const SolverTable& st : res.solver_tables) {
+    ResultTable t;
+    t.columns = st.columns;
+    for (const auto& row : st.rows) t.add(std::vector<Cell>(row.begin(), row.end()));
+    write_file_atomic(dir / (st.name + ".csv"), render(t, OutputFormat::csv));
+  }
   const nlohmann::json j{{"summary", summary.to_json()},
                          {"cases", cases_json(res.cases)},
                          {"other_solvers", cases_json(others)},

@@ -5,6 +5,7 @@
 //   DIR/cases/<case>.json       one finished case (summary row + fingerprint), for --resume
 //   DIR/timeseries/<case>.csv   t, zeta, z, theta, z_hub, T, Q, KT, KQ, Fy, Fz, My, Mz
 //   DIR/summary.csv, summary.json, selfprop.csv, openwater.csv
+//   DIR/<name>.csv              a table the solver prepared (the surrogate's surrogate_table.csv)
 //   DIR/other_solvers/<case>.<solver>.json, DIR/timeseries/<case>.<solver>.csv   other solvers' rows
 #include <filesystem>
 #include <mutex>

@@ -72,11 +72,20 @@ struct SolverResult {
   std::vector<std::string> warnings;
 };
 
+// A table a solver prepared that a user may want to read (the surrogate's), for a CSV file
+// 'name'.csv in the study's folder: column names (with their frame) and rows of numbers.
+struct SolverTable {
+  std::string name;
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+};
+
 class PropellerSolver {
  public:
   virtual ~PropellerSolver() = default;
   virtual std::string name() const = 0;
   virtual SolverResult run(const SolverRequest& request) const = 0;
+  virtual std::vector<SolverTable> tables() const { return {}; }
 };
 
 // A hull's wake field at the disc, for a solver that prepares something in it: the surrogate

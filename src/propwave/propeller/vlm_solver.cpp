@@ -197,6 +197,16 @@ VlmSurrogateSolver::VlmSurrogateSolver(const Settings& s, const PropellerModel& 
   });
 }
 
+std::vector<SolverTable> VlmSurrogateSolver::tables() const {
+  SolverTable t;
+  t.name = "surrogate_table";
+  t.columns = wake_ ? std::vector<std::string>{"J", "crossflow_z", "KFx", "KFy", "KFz", "KMx", "KMy", "KMz", "KT_blade_1P"}
+                    : std::vector<std::string>{"J", "crossflow", "KFx", "KFy_c", "KFz_c", "KMx", "KMy_c", "KMz_c", "KT_blade_1P"};
+  for (const ObliqueLoads& o : table_)
+    t.rows.push_back({o.J, o.crossflow, o.KF.x(), o.KF.y(), o.KF.z(), o.KM.x(), o.KM.y(), o.KM.z(), o.KT_blade_1P});
+  return {t};
+}
+
 double VlmSurrogateSolver::field_disc_mean_axial() const {
   return wake_ ? wake_->axial : std::numeric_limits<double>::quiet_NaN();
 }

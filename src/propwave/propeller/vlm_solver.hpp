@@ -96,6 +96,9 @@ class VlmSurrogateSolver final : public PropellerSolver {
   VlmSurrogateSolver(const Settings& settings, const PropellerModel& model, const SolverWake* wake = nullptr);
   std::string name() const override { return "vlm-surrogate"; }
   SolverResult run(const SolverRequest& request) const override;
+  // "surrogate_table": J, the crossflow ratio and the loads of every table point, the loads'
+  // columns named by their frame (_c: the crossflow frame of a uniform stream).
+  std::vector<SolverTable> tables() const override;
   const std::vector<ObliqueLoads>& table() const { return table_; }
   // Crossflow frame (uniform stream) or shaft frame (in a wake field, mu signed along +z).
   ObliqueLoads lookup(double J, double crossflow) const;

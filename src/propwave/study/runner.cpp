@@ -39,6 +39,7 @@ StudyResult run_study(const StudyConfig& cfg, const RunOptions& opt, CaseStore& 
   std::optional<SolverWake> wake;
   if (cfg.wake_field) wake = SolverWake{cfg.wake_field->field, cfg.wake_field->hub_ratio};
   const auto solver = make_solver(cfg.solver_name, cfg.solver_settings, cfg.propeller, wake ? &*wake : nullptr);
+  res.solver_tables = solver->tables();
 
   std::atomic<std::size_t> next{0};
   std::atomic<bool> failed{false};

@@ -39,6 +39,7 @@ struct StudyResult {
   std::vector<CaseSpec> specs;
   std::vector<CaseSummary> cases;  // in matrix order
   std::size_t skipped = 0;
+  std::vector<SolverTable> solver_tables;  // what the solver prepared (none when it was not built)
 };
 
 // Throws the first error any case raised (after the running cases stop).
