@@ -30,6 +30,16 @@ static void BM_VlmSteadyOpenWaterPoint(benchmark::State& st) {
 }
 BENCHMARK(BM_VlmSteadyOpenWaterPoint)->Unit(benchmark::kMillisecond);
 
+// The same point with the force-free wake (wake_alignment = "force_free", docs/models.md).
+static void BM_VlmSteadyOpenWaterPointForceFreeWake(benchmark::State& st) {
+  Settings settings = vlm_case().solver_settings;
+  settings.set("wake_alignment", std::string("force_free"));
+  const VlmSolver solver(settings, vlm_case().propeller);
+  const auto& op = reference_wave().operating;
+  for (auto _ : st) benchmark::DoNotOptimize(solver.steady(op.advance_speed_mps, op.n_rps, vlm_case().water));
+}
+BENCHMARK(BM_VlmSteadyOpenWaterPointForceFreeWake)->Unit(benchmark::kMillisecond);
+
 // The reference motion case (lambda/L 1.15, H/lambda 1/60, heave + pitch): 1 start-up and 2
 // analysed encounter periods (58 revolutions) at 6 deg a step, time-domain lattice.
 static void BM_VlmMotionCase(benchmark::State& st) {

@@ -267,6 +267,56 @@ TEST(VlmValidation, Dtmb4119OpenWaterWithoutCalibration) {
   EXPECT_EQ(checked, 4);
 }
 
+// The force-free wake (wake_alignment = "force_free") against the project's own fine-mesh RANS
+// (docs/results/cfd_bseries_fine.csv, `scripts/cfd-validation.sh bseries-fine`; 144,000 to
+// 151,000 cells, grid uncertainty 1 to 3 %) on the B5-80 outline with NACA 66 + a = 0.8
+// sections, unskewed, without and with the B-series rake, at J 0.5: K_T within 3 % of RANS on
+// each, and the rake's cost (RANS 3.0 %) within 1.5 points. The frozen `momentum` wake gets
+// the sign of the rake's effect wrong (+0.5 %), which is why this wake exists
+// (docs/validation.md section 6, "The force-free wake").
+TEST(VlmValidation, ForceFreeWakeAgreesWithRansOnTheRakePair) {
+  // The study's results table: text columns (run, case, ...), read by hand here.
+  std::istringstream rans(read_file(source_dir() / "docs/results/cfd_bseries_fine.csv"));
+  const auto cells = [](const std::string& line) {
+    std::vector<std::string> out;
+    std::istringstream in(line);
+    for (std::string c; std::getline(in, c, ',');) out.push_back(c);
+    return out;
+  };
+  std::string line;
+  std::getline(rans, line);
+  const auto header = cells(line);
+  const auto kt_col = static_cast<std::size_t>(std::find(header.begin(), header.end(), "KT_mean") - header.begin());
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(rans, line)) rows.push_back(cells(line));
+  const auto rans_kt = [&](const std::string& run) {
+    for (const auto& r : rows)
+      if (r.size() > kt_col && r[0] == run) return std::stod(r[kt_col]);
+    ADD_FAILURE() << "no RANS run " << run;
+    return 1.0;
+  };
+  const std::string b5 = read_file(propellers() / "b5_80.toml");
+  const auto model = [&](bool rake) {
+    TempDir d;
+    write_file(d / "b.toml", replace_once(b5, "outline = \"../../../shared", "outline = \"" + shared_dir().string()) +
+                                 "skew = false\nrake = " + (rake ? "true" : "false") + "\nsections = \"naca\"\nnaca_camber = 0.0205\n");
+    return model_of(d / "b.toml");
+  };
+  const PropellerModel plain = model(false), raked = model(true);
+  const double n = 11.79598503, VA = 0.5 * n * plain.diameter_m;
+  Settings free_wake("test"), frozen("test");
+  free_wake.set("wake_alignment", std::string("force_free"));
+  const double kt_plain = VlmSolver(free_wake, plain).steady(VA, n, fresh_water(15.0)).KT;
+  const double kt_raked = VlmSolver(free_wake, raked).steady(VA, n, fresh_water(15.0)).KT;
+  const double rans_plain = rans_kt("b5_naca_noskew_J0.5_fine"), rans_raked = rans_kt("b5_naca_rakeonly_J0.5_fine");
+  EXPECT_NEAR(kt_plain / rans_plain, 1.0, 0.03);
+  EXPECT_NEAR(kt_raked / rans_raked, 1.0, 0.03);
+  EXPECT_NEAR(kt_raked / kt_plain - 1.0, rans_raked / rans_plain - 1.0, 0.015);
+  const double frozen_plain = VlmSolver(frozen, plain).steady(VA, n, fresh_water(15.0)).KT;
+  const double frozen_raked = VlmSolver(frozen, raked).steady(VA, n, fresh_water(15.0)).KT;
+  EXPECT_GT(frozen_raked, frozen_plain);
+}
+
 // The KP505-equivalent blade against the curve it was calibrated to
 // (../shared/data/propellers/kp505_openwater_d250.csv): the targets, KT within 3 % and 10KQ
 // within 5 % over J = 0.3 to 0.8 (residuals: docs/propeller.md).

@@ -21,8 +21,10 @@ vlm::VlmSettings read_vlm_settings(const Settings& s) {
   v.thickness = s.get_bool("thickness", v.thickness);
   v.viscous = s.get_bool("viscous", v.viscous);
   v.wake_alignment = s.get_string("wake_alignment", v.wake_alignment);
-  if (v.wake_alignment != "momentum" && v.wake_alignment != "lifting_line" && v.wake_alignment != "inflow")
-    throw InputError(s.origin(), s.where("wake_alignment"), "\"" + v.wake_alignment + "\"", "\"lifting_line\", \"momentum\" or \"inflow\"");
+  if (v.wake_alignment != "momentum" && v.wake_alignment != "lifting_line" && v.wake_alignment != "inflow" &&
+      v.wake_alignment != "force_free")
+    throw InputError(s.origin(), s.where("wake_alignment"), "\"" + v.wake_alignment + "\"",
+                     "\"lifting_line\", \"momentum\", \"force_free\" or \"inflow\"");
   v.leading_edge_suction = s.get_double_in("leading_edge_suction", v.leading_edge_suction, 0.0, 1.0);
   v.hub = s.get_string("hub", v.hub);
   if (v.hub != "none" && v.hub != "image") throw InputError(s.origin(), s.where("hub"), "\"" + v.hub + "\"", "\"none\" or \"image\"");
@@ -33,6 +35,8 @@ vlm::VlmSettings read_vlm_settings(const Settings& s) {
   v.steady_tolerance = s.get_double_in("steady_tolerance", v.steady_tolerance, 0.0, 0.1);
   v.steady_wake_step_deg = s.get_double_in("steady_wake_step_deg", v.steady_wake_step_deg, 0.1, 30.0);
   v.steady_wake_first_step_deg = s.get_double_in("steady_wake_first_step_deg", v.steady_wake_first_step_deg, 0.01, 30.0);
+  v.free_wake_revolutions = s.get_double_in("free_wake_revolutions", v.free_wake_revolutions, 0.05, 50);
+  v.free_wake_core = s.get_double_in("free_wake_core_D", v.free_wake_core, 1e-5, 0.2);
   v.far_update_every = static_cast<int>(s.get_int_in("far_update_every", v.far_update_every, 1, 100));
   return v;
 }

@@ -16,7 +16,10 @@
 //   thickness         other blades' source lattices                       true
 //   viscous           ITTC-78 section drag                                true
 //   leading_edge_suction  fraction of the thin-wing suction realised      0
-//   wake_alignment    "momentum" (inflow + mean induced) or "inflow"      "momentum"
+//   wake_alignment    "momentum" (inflow + mean induced), "lifting_line",  "momentum"
+//                     "force_free" (steady mode) or "inflow"
+//   free_wake_revolutions, free_wake_core_D  force_free: length aligned,  1.5, 0.01
+//                     core the wake's nodes see the vortices through
 //   wake_revolutions  wake length kept                                    8
 //   near_rows         single-step wake rows kept                          24
 //   rows_per_level    rows kept at each coarser wake level                32

@@ -47,6 +47,12 @@ struct VlmSettings {
   // the wake's axial vortex lines (exact for infinitely long axial lines, the usual hub image of
   // propeller lifting-line theory; docs/models.md, "The hub").
   std::string hub = "none";
+  // wake_alignment = "force_free" (steady mode): the first free_wake_revolutions of every
+  // trailing line follow the local velocity (streamlines of the steady flow in the blade
+  // frame), the vortices seen there through a core of free_wake_core x D; beyond, a helix with
+  // the pitch the aligned part ends with (docs/models.md, "Force-free wake").
+  double free_wake_revolutions = 1.5;
+  double free_wake_core = 0.01;
 };
 
 // The inverse point of p in the hub cylinder of radius r_hub about the x axis (blade frame):

@@ -24,6 +24,7 @@ struct SteadyResult {
   double u0_mps = 0;                       // axial induced velocity at the disc used for the wake
   int iterations = 0;                      // wake-alignment iterations run
   bool converged = true;                   // K_T and K_Q settled within steady_tolerance
+  std::vector<double> KT_history;          // K_T of every wake-alignment iteration
   std::vector<double> gamma;               // key-blade ring strengths, (j, i) order
   std::vector<double> strip_circulation;   // circulation of each strip (trailing-edge ring), m^2/s, > 0 for thrust either rotation sense
 };
