@@ -474,6 +474,35 @@ TEST(Vlm, SteadyWakeAlignmentIteratesUntilTheForcesSettle) {
   EXPECT_GT(r6.KT / ref.KT, 1.004);  // what the fixed six iterations left
 }
 
+// The force-free wake (docs/models.md, "Force-free wake"): it settles at a moderate loading, a
+// left-hander's is the mirror image of the right-hander's, and with the hub's image its lines
+// stay outside the hub, so the image raises K_T by about as much as with the frozen wake
+// (+1.7 %); lines let into the hub had their images thrown outside it, and K_T fell by 7 %.
+TEST(Vlm, ForceFreeWakeSettlesMirrorsAndStaysOutsideTheHub) {
+  const PropellerGeometry rg = io::read_propeller_geometry(propellers() / "kp505_equivalent.toml");
+  const PropellerGeometry lg(rg.name(), rg.blades(), rg.diameter(), rg.hub_ratio(), RotationSense::left_handed,
+                             rg.sections(), rg.meanline(), rg.thickness());
+  const PropellerModel r = blade_model(std::make_shared<PropellerGeometry>(rg));
+  const PropellerModel l = blade_model(std::make_shared<PropellerGeometry>(lg));
+  Settings free_wake = lattice(10, 6);
+  free_wake.set("wake_alignment", std::string("force_free"));
+  Settings imaged = free_wake, frozen = lattice(10, 6), frozen_imaged = lattice(10, 6);
+  imaged.set("hub", std::string("image"));
+  frozen_imaged.set("hub", std::string("image"));
+  const double n = 13.4, VA = 0.5 * n * 0.25;
+  const auto a = VlmSolver(free_wake, r).steady(VA, n, fresh_water(15));
+  const auto b = VlmSolver(free_wake, l).steady(VA, n, fresh_water(15));
+  EXPECT_TRUE(a.converged);
+  EXPECT_LT(a.iterations, 40);
+  EXPECT_NEAR(b.KT / a.KT, 1.0, 1e-9);
+  EXPECT_NEAR(b.KQ / a.KQ, 1.0, 1e-9);
+  const double with_image = VlmSolver(imaged, r).steady(VA, n, fresh_water(15)).KT / a.KT;
+  const double frozen_ratio =
+      VlmSolver(frozen_imaged, r).steady(VA, n, fresh_water(15)).KT / VlmSolver(frozen, r).steady(VA, n, fresh_water(15)).KT;
+  EXPECT_GT(with_image, 1.0);
+  EXPECT_NEAR(with_image, frozen_ratio, 0.01);
+}
+
 // The steady wake's first pieces are short: the default (0.5 degrees of turn at the trailing
 // edge, growing to 7.5) gives K_T within 5e-4 of pieces a quarter that long, where uniform
 // 7.5-degree pieces, whose chords pass inside the helix next to the trailing-edge control

@@ -75,15 +75,16 @@ Eigen::Vector3d cylindrical_rates(const Eigen::Vector3d& p, const Eigen::Vector3
 // "force_free": the key blade's trailing lines traced again through the velocities at their
 // present nodes (the steady flow's streamlines in the blade frame, as in the full wake
 // alignment of Tian & Kinnas 2012), piece by piece with each piece's time dpsi / omega and the
-// mean of its two end nodes' rates, in cylindrical coordinates (a helix is traced exactly).
-// Beyond the first `aligned` pieces every line goes on as a helix at the radius it has reached,
-// turning at its own mean angular rate over the aligned part's last `tail` nodes and moving
-// aft at the mean axial rate of all the lines there (weighted by their radii at the trailing
-// edge): line by line, the rolled-up tip lines' axial rates vary from one iteration to the
-// next and the far wake with them (K_T wandered by 1 %; docs/validation.md section 6,
-// "The force-free wake"). The new nodes replace the old ones by half the step (relaxation).
+// mean of its two end nodes' rates, in cylindrical coordinates (a helix is traced exactly); no
+// line comes closer to the axis than r_min. Beyond the first `aligned` pieces every line goes
+// on as a helix at the radius it has reached, turning at its own mean angular rate over the
+// aligned part's last `tail` nodes and moving aft at the mean axial rate of all the lines there
+// (weighted by their radii at the trailing edge): line by line, the rolled-up tip lines' axial
+// rates vary from one iteration to the next and the far wake with them (K_T wandered by 1 %;
+// docs/validation.md section 6, "The force-free wake"). The new nodes replace the old ones by
+// half the step (relaxation).
 void retrace_free_wake(std::vector<std::vector<Eigen::Vector3d>>& legs, const std::vector<std::vector<Eigen::Vector3d>>& vel,
-                       const std::vector<double>& dt, std::size_t aligned, std::size_t tail) {
+                       const std::vector<double>& dt, std::size_t aligned, std::size_t tail, double r_min) {
   std::vector<std::vector<Eigen::Vector3d>> rate(legs.size());
   std::vector<Eigen::Vector3d> far(legs.size(), Eigen::Vector3d::Zero());
   double axial = 0, weight = 0;
@@ -103,7 +104,7 @@ void retrace_free_wake(std::vector<std::vector<Eigen::Vector3d>>& legs, const st
     for (std::size_t k = 0; k < dt.size(); ++k) {
       const Eigen::Vector3d w = k < aligned ? Eigen::Vector3d(0.5 * (rate[j][k] + rate[j][k + 1])) : far[j];
       x += w.x() * dt[k];
-      r = std::max(1e-6, r + w.y() * dt[k]);
+      r = std::max(r_min, r + w.y() * dt[k]);
       phi += w.z() * dt[k];
       Q.emplace_back(x, r * std::cos(phi), r * std::sin(phi));
     }
@@ -407,7 +408,8 @@ SteadyResult solve_steady(const Lattice& L, const VlmSettings& s, const Operatin
           vel[j].push_back(relative_inflow(p) + source_field(p) + induced_velocity(bound, p, free_core) +
                            induced_velocity(wake, p, free_core));
         }
-      retrace_free_wake(key_legs, vel, piece_dt, free_pieces, free_tail);
+      // With the hub's image the lines stay outside the hub, whose surface is a stream surface.
+      retrace_free_wake(key_legs, vel, piece_dt, free_pieces, free_tail, image ? L.r_hub : 1e-6 * L.R);
     }
     for (int j = 0; j <= L.N; ++j) {
       const double ua_target = s.wake_alignment == "momentum" ? u_disc : node_value(ua, j);
