@@ -18,6 +18,7 @@
 #include "propwave/propeller/vlm_solver.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 namespace propwave::app {
 
@@ -29,6 +30,25 @@ void note_braking(double J, double KT) {
     std::cerr << "propwave: note: J " << J << ": K_T = " << KT
               << " <= 0, beyond the zero-thrust advance ratio: the propeller brakes the stream there and "
                  "eta0 = J KT / (2 pi KQ) is not an efficiency\n";
+}
+
+// --setting KEY=VALUE options as solver settings: true/false as booleans, whole numbers as
+// integers, other numbers as reals, anything else as text (the solver checks each key).
+Settings command_line_settings(const std::vector<std::string>& options) {
+  Settings settings("command line --setting");
+  for (const auto& kv : options) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos) throw InputError("command line", "--setting", kv, "KEY=VALUE");
+    const std::string k = kv.substr(0, eq), v = kv.substr(eq + 1);
+    char* end = nullptr;
+    const double d = std::strtod(v.c_str(), &end);
+    if (v == "true" || v == "false") settings.set(k, v == "true");
+    else if (end && *end == '\0' && !v.empty()) {
+      if (v.find_first_of(".eE") == std::string::npos) settings.set(k, static_cast<long long>(d));
+      else settings.set(k, d);
+    } else settings.set(k, v);
+  }
+  return settings;
 }
 }  // namespace
 
@@ -122,19 +142,7 @@ Action add_openwater(CLI::App& app) {
   return [o] {
     const auto format = io::parse_output_format(o->format);
     const PropellerModel model = blade_model(std::make_shared<PropellerGeometry>(io::read_propeller_geometry(o->file)));
-    Settings settings("command line --setting");
-    for (const auto& kv : o->settings) {
-      const auto eq = kv.find('=');
-      if (eq == std::string::npos) throw InputError("command line", "--setting", kv, "KEY=VALUE");
-      const std::string k = kv.substr(0, eq), v = kv.substr(eq + 1);
-      char* end = nullptr;
-      const double d = std::strtod(v.c_str(), &end);
-      if (v == "true" || v == "false") settings.set(k, v == "true");
-      else if (end && *end == '\0' && !v.empty()) {
-        if (v.find_first_of(".eE") == std::string::npos) settings.set(k, static_cast<long long>(d));
-        else settings.set(k, d);
-      } else settings.set(k, v);
-    }
+    Settings settings = command_line_settings(o->settings);
     const VlmSolver solver(settings, model);
     settings.finish();
     const Water water = fresh_water(o->temperature);
@@ -150,6 +158,9 @@ Action add_openwater(CLI::App& app) {
       for (std::size_t j = 0; j < gamma.size(); ++j)
         circ.add({J, solver.lattice().r_mid[j] / solver.lattice().R, gamma[j], gamma[j] / (pi * n * D * D)});
     };
+    if (time && solver.settings().wake_alignment == "force_free")
+      std::cerr << "propwave: note: wake_alignment \"force_free\" aligns the steady mode's wake; the time domain sheds "
+                   "its wake and convects it as with \"momentum\" (docs/models.md, \"Force-free wake\")\n";
     for (double J : io::parse_number_list(o->J, "--J")) {
       if (!time) {
         const vlm::SteadyResult r = solver.steady(J * n * D, n, water);
@@ -228,6 +239,7 @@ Action add_calibrate(CLI::App& app) {
     std::string file, target, out, J = "0.1:0.9:0.1", range = "0.3:0.8";
     double n = 13.4;
     int max_eval = 60;
+    std::vector<std::string> settings;
   };
   auto o = std::make_shared<Opts>();
   cmd->add_option("propeller", o->file, "Base geometry (TOML)")->required();
@@ -237,7 +249,11 @@ Action add_calibrate(CLI::App& app) {
   cmd->add_option("--fit-range", o->range, "J range LO:HI of full weight")->capture_default_str();
   cmd->add_option("--n", o->n, "Shaft rate [rev/s], 0.001 to 1000")->check(number_between(1e-3, 1e3))->capture_default_str();
   cmd->add_option("--max-evaluations", o->max_eval, "Objective evaluations at most")->check(CLI::Range(3, 100000))->capture_default_str();
+  cmd->add_option("--setting", o->settings, "A lattice setting KEY=VALUE (see docs/propeller.md), repeatable");
   return [o] {
+    Settings settings = command_line_settings(o->settings);
+    VlmSolver(settings, blade_model(std::make_shared<PropellerGeometry>(io::read_propeller_geometry(o->file))));
+    settings.finish();  // every key known, every value valid, before the first evaluation
     const PropellerGeometry base = io::read_propeller_geometry(o->file);
     const OpenWaterCurve target = io::read_open_water_csv(o->target);
     const auto Js = io::parse_number_list(o->J, "--J");
@@ -254,7 +270,7 @@ Action add_calibrate(CLI::App& app) {
     const Water water = fresh_water(15.0);
     auto evaluate = [&](double pf, double cf, std::vector<vlm::SteadyResult>* out) {
       const PropellerModel m = blade_model(std::make_shared<PropellerGeometry>(base.scaled(pf, cf)));
-      const VlmSolver solver(Settings("calibrate"), m);
+      const VlmSolver solver(settings, m);
       double sum = 0;
       for (double J : Js) {
         const vlm::SteadyResult r = solver.steady(J * o->n * m.diameter_m, o->n, water);
@@ -290,9 +306,11 @@ Action add_calibrate(CLI::App& app) {
     io::write_propeller_geometry(
         o->out, g,
         fmt::format("{}: calibrated by 'propwave calibrate' from {}\nto the open-water curve {} at n = {} rev/s "
-                    "(steady vortex lattice, default settings).\npitch factor {:.5f}, camber factor {:.5f}, "
+                    "(steady vortex lattice, {}).\npitch factor {:.5f}, camber factor {:.5f}, "
                     "objective {:.3e} after {} evaluations\nresiduals:\n{}",
-                    g.name(), o->file, o->target, o->n, best.x(0), best.x(1), objective, best.evaluations, residuals));
+                    g.name(), o->file, o->target, o->n,
+                    o->settings.empty() ? std::string("default settings") : "settings " + fmt::format("{}", fmt::join(o->settings, ", ")),
+                    best.x(0), best.x(1), objective, best.evaluations, residuals));
     std::cout << fmt::format("pitch_factor {:.5f}\ncamber_factor {:.5f}\nobjective {:.4e}\nevaluations {}\n", best.x(0),
                              best.x(1), objective, best.evaluations)
               << io::render(t, io::OutputFormat::table);

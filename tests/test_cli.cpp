@@ -277,6 +277,10 @@ TEST(CliBadInput, NumericOptionsSayWhatTheyExpect) {
   expect_exit_2(cal + " --fit-range 0.8:0.3", {"--fit-range", "0.8:0.3", "LO < HI"}, d);
   expect_exit_2(cal + " --max-evaluations -3", {"--max-evaluations", "-3", "3 to 100000"}, d);
   expect_exit_2(cal + " --n -3", {"--n", "-3 is not a number from 0.001 to 1000"}, d);
+  // the lattice settings are checked before the first evaluation
+  expect_exit_2(cal + " --setting wake_alignment=sideways", {"--setting", "wake_alignment", "sideways", "force_free"}, d);
+  expect_exit_2(cal + " --setting free_wake_core_D=0", {"--setting", "free_wake_core_D", "1e-05"}, d);
+  expect_exit_2(cal + " --setting bogus=1", {"--setting", "bogus", "expected one of the keys"}, d);
   EXPECT_FALSE(std::filesystem::exists(d / "cal.toml"));
   const std::string obj = "hydrostatics '" + (shared_dir() / "data/kcs/kcs_model_hull.obj").string() + "' --lpp 7.2786 --draft 0.34";
   expect_exit_2(obj + " --stations -5", {"--stations", "-5", "5 to 400"}, d);
@@ -476,6 +480,20 @@ TEST(Cli, OpenwaterTimeDomainCirculationMatchesTheSteadyOne) {
   ASSERT_EQ(s.size(), 8u);
   ASSERT_EQ(t.size(), 8u);
   for (std::size_t j = 0; j < s.size(); ++j) EXPECT_NEAR(t[j] / s[j], 1.0, 0.03) << j;
+}
+
+// The force-free wake is the steady mode's: the time domain says it convects its wake as before.
+TEST(Cli, OpenwaterNotesTheForceFreeWakeIsSteadyOnly) {
+  TempDir d;
+  const std::string base = "openwater '" + (source_dir() / "examples/propellers/dtmb4119.toml").string() +
+                           "' --J 0.7 --setting radial_panels=6 --setting chordwise_panels=3 --setting wake_alignment=force_free";
+  const auto steady = run_cli(base, d);
+  ASSERT_EQ(steady.rc, 0) << steady.err;
+  EXPECT_EQ(steady.err.find("time domain"), std::string::npos) << steady.err;
+  const auto time = run_cli(base + " --solver vlm-time --revolutions 1 --degrees-per-step 30", d);
+  ASSERT_EQ(time.rc, 0) << time.err;
+  EXPECT_NE(time.err.find("force_free"), std::string::npos) << time.err;
+  EXPECT_NE(time.err.find("convects it as with \"momentum\""), std::string::npos) << time.err;
 }
 
 TEST(CliBadInput, OpenwaterUnknownSetting) {
