@@ -158,9 +158,6 @@ Action add_openwater(CLI::App& app) {
       for (std::size_t j = 0; j < gamma.size(); ++j)
         circ.add({J, solver.lattice().r_mid[j] / solver.lattice().R, gamma[j], gamma[j] / (pi * n * D * D)});
     };
-    if (time && solver.settings().wake_alignment == "force_free")
-      std::cerr << "propwave: note: wake_alignment \"force_free\" aligns the steady mode's wake; the time domain sheds "
-                   "its wake and convects it as with \"momentum\" (docs/models.md, \"Force-free wake\")\n";
     for (double J : io::parse_number_list(o->J, "--J")) {
       if (!time) {
         const vlm::SteadyResult r = solver.steady(J * n * D, n, water);

@@ -482,20 +482,6 @@ TEST(Cli, OpenwaterTimeDomainCirculationMatchesTheSteadyOne) {
   for (std::size_t j = 0; j < s.size(); ++j) EXPECT_NEAR(t[j] / s[j], 1.0, 0.03) << j;
 }
 
-// The force-free wake is the steady mode's: the time domain says it convects its wake as before.
-TEST(Cli, OpenwaterNotesTheForceFreeWakeIsSteadyOnly) {
-  TempDir d;
-  const std::string base = "openwater '" + (source_dir() / "examples/propellers/dtmb4119.toml").string() +
-                           "' --J 0.7 --setting radial_panels=6 --setting chordwise_panels=3 --setting wake_alignment=force_free";
-  const auto steady = run_cli(base, d);
-  ASSERT_EQ(steady.rc, 0) << steady.err;
-  EXPECT_EQ(steady.err.find("time domain"), std::string::npos) << steady.err;
-  const auto time = run_cli(base + " --solver vlm-time --revolutions 1 --degrees-per-step 30", d);
-  ASSERT_EQ(time.rc, 0) << time.err;
-  EXPECT_NE(time.err.find("force_free"), std::string::npos) << time.err;
-  EXPECT_NE(time.err.find("convects it as with \"momentum\""), std::string::npos) << time.err;
-}
-
 TEST(CliBadInput, OpenwaterUnknownSetting) {
   TempDir d;
   expect_exit_2("openwater '" + (source_dir() / "examples/propellers/dtmb4119.toml").string() + "' --setting radial_pannels=10",

@@ -546,6 +546,29 @@ TEST(Vlm, TimeDomainWithoutMotionReachesTheSteadyMean) {
   EXPECT_NEAR(o.KF.z(), 0.0, 1e-4 * st.KT);
 }
 
+// With the force-free wake the time domain convects its shed wake with the steady mode's
+// induced velocities along the traced lines, and its Kutta rings lie on them: the no-motion
+// run keeps the steady force-free mean at 6 and at 12 degrees a step, and a symmetric case
+// gives no mean side force. (With the Kutta rings on the frozen wake's helix instead, the
+// mean was 3.4 % above the steady one at 6 degrees and 5.6 % at 3, drifting as the step shrank.)
+TEST(Vlm, ForceFreeTimeDomainWithoutMotionReachesTheSteadyMean) {
+  const PropellerModel m = model_of(propellers() / "kp505_equivalent.toml");
+  Settings free_wake = lattice(10, 6);
+  free_wake.set("wake_alignment", std::string("force_free"));
+  const VlmSolver solver(free_wake, m);
+  const double J = 0.5, n = 13.4;
+  const auto st = solver.steady(J * n * m.diameter_m, n, fresh_water(15));
+  ASSERT_FALSE(st.free_wake_induced.empty());
+  ASSERT_EQ(st.free_wake_lines.size(), st.free_wake_induced.size());
+  for (double degrees : {6.0, 12.0}) {
+    const ObliqueLoads o = oblique_inflow(solver, m, J, 0.0, n, fresh_water(15), 8, degrees);
+    EXPECT_NEAR(o.KF.x() / st.KT, 1.0, 0.01) << degrees;
+    EXPECT_NEAR(-o.KM.x() / st.KQ, 1.0, 0.01) << degrees;
+    EXPECT_NEAR(o.KF.y(), 0.0, 1e-4 * st.KT);
+    EXPECT_NEAR(o.KF.z(), 0.0, 1e-4 * st.KT);
+  }
+}
+
 // The hub image: the inverse point keeps x and the angle at radius r_hub^2 / r (an involution
 // that leaves the hub surface fixed), and an axial line vortex outside the hub with its image
 // of opposite strength leaves the hub surface a stream surface (Milne-Thomson's circle theorem

@@ -17,7 +17,7 @@
 //   viscous           ITTC-78 section drag                                true
 //   leading_edge_suction  fraction of the thin-wing suction realised      0
 //   wake_alignment    "momentum" (inflow + mean induced), "lifting_line",  "momentum"
-//                     "force_free" (steady mode) or "inflow"
+//                     "force_free" or "inflow"
 //   free_wake_revolutions, free_wake_core_D  force_free: length aligned,  1.5, 0.01
 //                     core the wake's nodes see the vortices through
 //   wake_revolutions  wake length kept                                    8

@@ -43,6 +43,13 @@ Eigen::Vector3d te_closure_velocity(const Lattice& L, int blade, int strip, cons
   return hub_image ? Eigen::Vector3d(-v) : v;
 }
 
+double blade_turn(const Lattice& L, int blade) {
+  const auto jm = static_cast<std::size_t>(L.N / 2);
+  const Eigen::Vector3d& p0 = L.te[0][jm];
+  const Eigen::Vector3d& pb = L.te[static_cast<std::size_t>(blade)][jm];
+  return std::atan2(pb.z(), pb.y()) - std::atan2(p0.z(), p0.y());
+}
+
 Lattice build_lattice(const PropellerGeometry& g, const VlmSettings& s) {
   if (s.radial < 3 || s.chordwise < 2)
     throw InputError("vlm", "radial_panels, chordwise_panels", std::to_string(s.radial) + ", " + std::to_string(s.chordwise),

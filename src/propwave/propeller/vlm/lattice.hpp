@@ -22,7 +22,7 @@ struct VlmSettings {
   double core = 0.002;            // vortex core radius / D (capped by the lattice spacing)
   bool thickness = true;          // source lattice for the blade thickness
   bool viscous = true;            // section drag from the friction line
-  std::string wake_alignment = "momentum";  // "inflow" or "momentum" (inflow + mean induced axial velocity)
+  std::string wake_alignment = "momentum";  // "momentum", "lifting_line", "force_free" or "inflow"
   double wake_revolutions = 8.0;  // wake length kept behind the blades
   int near_rows = 24;             // wake rows kept at full time resolution
   int rows_per_level = 32;        // rows kept at each coarser level (2, 4, 8, ... steps per row); docs/validation.md
@@ -47,10 +47,11 @@ struct VlmSettings {
   // the wake's axial vortex lines (exact for infinitely long axial lines, the usual hub image of
   // propeller lifting-line theory; docs/models.md, "The hub").
   std::string hub = "none";
-  // wake_alignment = "force_free" (steady mode): the first free_wake_revolutions of every
-  // trailing line follow the local velocity (streamlines of the steady flow in the blade
+  // wake_alignment = "force_free": the first free_wake_revolutions of every trailing line of
+  // the steady mode follow the local velocity (streamlines of the steady flow in the blade
   // frame), the vortices seen there through a core of free_wake_core x D; beyond, a helix with
-  // the pitch the aligned part ends with (docs/models.md, "Force-free wake").
+  // the pitch the aligned part ends with. The time domain convects its shed wake with those
+  // lines' induced velocities (docs/models.md, "Force-free wake").
   double free_wake_revolutions = 1.5;
   double free_wake_core = 0.01;
 };
@@ -100,6 +101,9 @@ struct Lattice {
 };
 
 Lattice build_lattice(const PropellerGeometry& g, const VlmSettings& s);
+
+// The angle about +x that turns the key blade (0) into blade b, read off their trailing edges.
+double blade_turn(const Lattice& L, int blade);
 
 // Velocity at p of the wake's first spanwise segments behind strip j of blade b, unit
 // strength: D -> Cm -> C along the trailing edge, cancelling the trailing-edge ring's own;

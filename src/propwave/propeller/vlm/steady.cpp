@@ -82,9 +82,10 @@ Eigen::Vector3d cylindrical_rates(const Eigen::Vector3d& p, const Eigen::Vector3
 // (weighted by their radii at the trailing edge): line by line, the rolled-up tip lines' axial
 // rates vary from one iteration to the next and the far wake with them (K_T wandered by 1 %;
 // docs/validation.md section 6, "The force-free wake"). The new nodes replace the old ones by
-// half the step (relaxation).
-void retrace_free_wake(std::vector<std::vector<Eigen::Vector3d>>& legs, const std::vector<std::vector<Eigen::Vector3d>>& vel,
-                       const std::vector<double>& dt, std::size_t aligned, std::size_t tail, double r_min) {
+// half the step (relaxation). Returns each line's rates beyond the aligned part.
+std::vector<Eigen::Vector3d> retrace_free_wake(std::vector<std::vector<Eigen::Vector3d>>& legs,
+                                               const std::vector<std::vector<Eigen::Vector3d>>& vel, const std::vector<double>& dt,
+                                               std::size_t aligned, std::size_t tail, double r_min) {
   std::vector<std::vector<Eigen::Vector3d>> rate(legs.size());
   std::vector<Eigen::Vector3d> far(legs.size(), Eigen::Vector3d::Zero());
   double axial = 0, weight = 0;
@@ -110,6 +111,7 @@ void retrace_free_wake(std::vector<std::vector<Eigen::Vector3d>>& legs, const st
     }
     for (std::size_t k = 1; k < P.size(); ++k) P[k] = 0.5 * (P[k] + Q[k]);
   }
+  return far;
 }
 
 struct Loads {
@@ -223,15 +225,8 @@ SteadyResult solve_steady(const Lattice& L, const VlmSettings& s, const Operatin
   }
   free_pieces = std::max<std::size_t>(free_pieces, 1);
   for (double turn = 0; free_tail < free_pieces && turn < 0.25 * two_pi; ++free_tail) turn += pieces[free_pieces - free_tail];
-  std::vector<double> blade_turn(static_cast<std::size_t>(L.Z), 0.0);
-  {
-    const auto jm = static_cast<std::size_t>(L.N / 2);
-    const Eigen::Vector3d& p0 = L.te[0][jm];
-    for (int b = 1; b < L.Z; ++b) {
-      const Eigen::Vector3d& pb = L.te[static_cast<std::size_t>(b)][jm];
-      blade_turn[static_cast<std::size_t>(b)] = std::atan2(pb.z(), pb.y()) - std::atan2(p0.z(), p0.y());
-    }
-  }
+  std::vector<double> turn(static_cast<std::size_t>(L.Z), 0.0);
+  for (int b = 1; b < L.Z; ++b) turn[static_cast<std::size_t>(b)] = blade_turn(L, b);
   const double free_core = std::max(delta, s.free_wake_core * L.D);
   for (int it = 0; it < iterations; ++it) {
     // Wake: per strip, +leg(j+1) - leg(j) with the strip's trailing-edge circulation, all blades.
@@ -244,7 +239,7 @@ SteadyResult solve_steady(const Lattice& L, const VlmSettings& s, const Operatin
       for (int j = 0; j <= L.N; ++j) {
         std::vector<Eigen::Vector3d> pts;
         if (traced) {
-          for (const auto& p : key_legs[static_cast<std::size_t>(j)]) pts.push_back(rotate_x(p, blade_turn[static_cast<std::size_t>(b)]));
+          for (const auto& p : key_legs[static_cast<std::size_t>(j)]) pts.push_back(rotate_x(p, turn[static_cast<std::size_t>(b)]));
         } else {
           pts = wake_leg(L, s, L.te[static_cast<std::size_t>(b)][static_cast<std::size_t>(j)], VA, n,
                          u_node[static_cast<std::size_t>(j)], ut_node[static_cast<std::size_t>(j)]);
@@ -408,8 +403,25 @@ SteadyResult solve_steady(const Lattice& L, const VlmSettings& s, const Operatin
           vel[j].push_back(relative_inflow(p) + source_field(p) + induced_velocity(bound, p, free_core) +
                            induced_velocity(wake, p, free_core));
         }
+      // The induced velocities along the lines by age, for the time domain (SteadyResult):
+      // the node's velocity less the onset flow in the blade frame, cylindrical; beyond the
+      // aligned part, the far helix's rates less the onset flow's (-V_A, 0, -spin omega).
+      res.free_wake_age.assign(1, 0.0);
+      for (const double t : piece_dt) res.free_wake_age.push_back(res.free_wake_age.back() + t);
+      res.free_wake_induced.assign(key_legs.size(), {});
+      for (std::size_t j = 0; j < key_legs.size(); ++j)
+        for (std::size_t k = 0; k <= free_pieces; ++k) {
+          const Eigen::Vector3d& p = key_legs[j][k];
+          const Eigen::Vector3d c = cylindrical_rates(p, vel[j][k] - relative_inflow(p));
+          res.free_wake_induced[j].emplace_back(c.x(), c.y(), c.z() * std::max(std::hypot(p.y(), p.z()), 1e-12));
+        }
+      res.free_wake_lines = key_legs;
       // With the hub's image the lines stay outside the hub, whose surface is a stream surface.
-      retrace_free_wake(key_legs, vel, piece_dt, free_pieces, free_tail, image ? L.r_hub : 1e-6 * L.R);
+      const auto far = retrace_free_wake(key_legs, vel, piece_dt, free_pieces, free_tail, image ? L.r_hub : 1e-6 * L.R);
+      for (std::size_t j = 0; j < key_legs.size(); ++j)
+        for (std::size_t k = free_pieces + 1; k < key_legs[j].size(); ++k)
+          res.free_wake_induced[j].emplace_back(far[j].x() + VA, 0.0,
+                                                (far[j].z() + L.spin_sign * omega) * std::hypot(key_legs[j][k].y(), key_legs[j][k].z()));
     }
     for (int j = 0; j <= L.N; ++j) {
       const double ua_target = s.wake_alignment == "momentum" ? u_disc : node_value(ua, j);

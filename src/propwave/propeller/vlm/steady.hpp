@@ -4,6 +4,9 @@
 // trailing-edge nodes, pitched by the inflow plus (wake_alignment = "momentum") the
 // actuator-disc axial induced velocity u(d) = u0 (1 + d / sqrt(d^2 + R^2)) at a distance d
 // behind the disc, u0 from the current thrust by momentum theory (iterated); no contraction.
+// With wake_alignment = "force_free" the trailing lines are instead traced through the local
+// velocity after every solution (they contract and roll up; docs/models.md, "Force-free wake").
+#include <Eigen/Core>
 #include <vector>
 
 #include "propwave/propeller/vlm/lattice.hpp"
@@ -25,6 +28,13 @@ struct SteadyResult {
   int iterations = 0;                      // wake-alignment iterations run
   bool converged = true;                   // K_T and K_Q settled within steady_tolerance
   std::vector<double> KT_history;          // K_T of every wake-alignment iteration
+  // wake_alignment "force_free": the induced velocity along the key blade's trailing lines
+  // (line j = 0..N from the root), at the ages free_wake_age [s] since the water left the
+  // trailing edge, cylindrical about the shaft (axial along +x, radial, tangential along
+  // +x cross e_r) [m/s]; the time domain convects its shed wake with it.
+  // The lines themselves, blade frame, at the same ages (the time domain's Kutta rings follow them).
+  std::vector<double> free_wake_age;
+  std::vector<std::vector<Eigen::Vector3d>> free_wake_induced, free_wake_lines;
   std::vector<double> gamma;               // key-blade ring strengths, (j, i) order
   std::vector<double> strip_circulation;   // circulation of each strip (trailing-edge ring), m^2/s, > 0 for thrust either rotation sense
 };

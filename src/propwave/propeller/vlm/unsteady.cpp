@@ -56,14 +56,30 @@ UnsteadyOutput run_unsteady(const Lattice& L, const VlmSettings& s, const Solver
   };
   // Its leading side bends at the strip's mid radius like the trailing-edge ring's trailing
   // side, which it cancels; the shed rows behind it are straight between the node radii.
+  // With the force-free wake the ring's trailing sides lie on the steady mode's traced lines
+  // instead, where the shed rows go (a ring ending elsewhere than the row shed a step before
+  // leaves a spurious vortex pair at the trailing edge whose effect grows as the step shrinks).
+  const bool free_wake = s.wake_alignment == "force_free" && !steady.free_wake_induced.empty();
+  auto traced_back = [&](int blade, int line, double tau) -> Eigen::Vector3d {
+    const auto& ages = steady.free_wake_age;
+    const auto& P = steady.free_wake_lines[static_cast<std::size_t>(line)];
+    const auto k = std::clamp<std::size_t>(static_cast<std::size_t>(std::upper_bound(ages.begin(), ages.end(), tau) - ages.begin()), 1,
+                                           ages.size() - 1);
+    const double f = std::clamp((tau - ages[k - 1]) / (ages[k] - ages[k - 1]), 0.0, 1.0);
+    return rotate_x((1.0 - f) * P[k - 1] + f * P[k], blade_turn(L, blade));
+  };
   std::vector<std::array<Eigen::Vector3d, 7>> kutta(static_cast<std::size_t>(L.Z * L.N));
   for (int b = 0; b < L.Z; ++b)
     for (int j = 0; j < L.N; ++j) {
       const auto& te = L.te[static_cast<std::size_t>(b)];
       const Eigen::Vector3d a = te[static_cast<std::size_t>(j)], c = te[static_cast<std::size_t>(j) + 1];
-      kutta[static_cast<std::size_t>(b * L.N + j)] = {a, L.te_mid[static_cast<std::size_t>(b)][static_cast<std::size_t>(j)], c,
-                                                      nominal_back(c, 0.5 * dt), nominal_back(c, dt),
-                                                      nominal_back(a, dt), nominal_back(a, 0.5 * dt)};
+      auto& q = kutta[static_cast<std::size_t>(b * L.N + j)];
+      if (free_wake)
+        q = {a, L.te_mid[static_cast<std::size_t>(b)][static_cast<std::size_t>(j)], c, traced_back(b, j + 1, 0.5 * dt),
+             traced_back(b, j + 1, dt), traced_back(b, j, dt), traced_back(b, j, 0.5 * dt)};
+      else
+        q = {a, L.te_mid[static_cast<std::size_t>(b)][static_cast<std::size_t>(j)], c, nominal_back(c, 0.5 * dt), nominal_back(c, dt),
+             nominal_back(a, dt), nominal_back(a, 0.5 * dt)};
     }
   // The hub image (VlmSettings::hub): every segment's image of opposite strength at the inverse
   // points in the hub cylinder, the bound rings' in the blade frame, the shed wake's about the
@@ -143,6 +159,27 @@ UnsteadyOutput run_unsteady(const Lattice& L, const VlmSettings& s, const Solver
     if (u0 > 0) v.x() -= wake_induced_axial(u0, hub0.x() - p.x(), L.R);
     return v;
   };
+  // wake_alignment "force_free": the shed wake's nodes move with the inflow plus the steady
+  // force-free wake's induced velocity on their trailing line at their age (SteadyResult), taken
+  // about the shaft's axis of the moment (hub c, axis a), so that without motion they follow
+  // the steady mode's traced lines.
+  auto wake_velocity = [&](const Eigen::Vector3d& p, double t, std::size_t line, double age, const Eigen::Vector3d& c,
+                           const Eigen::Vector3d& a) -> Eigen::Vector3d {
+    if (!free_wake) return conv_velocity(p, t);
+    const auto& ages = steady.free_wake_age;
+    const auto& u = steady.free_wake_induced[std::min(line, steady.free_wake_induced.size() - 1)];
+    Eigen::Vector3d c_u = u.back();
+    if (age <= ages.front()) c_u = u.front();
+    else if (age < ages.back()) {
+      const auto k = static_cast<std::size_t>(std::upper_bound(ages.begin(), ages.end(), age) - ages.begin());
+      const double f = (age - ages[k - 1]) / (ages[k] - ages[k - 1]);
+      c_u = (1.0 - f) * u[k - 1] + f * u[k];
+    }
+    const Eigen::Vector3d d = p - c, radial = d - d.dot(a) * a;
+    const double r = radial.norm();
+    const Eigen::Vector3d er = r > 1e-12 ? Eigen::Vector3d(radial / r) : Eigen::Vector3d::Zero();
+    return rq.inflow.convection_velocity(p, t) + c_u.x() * a + c_u.y() * er + c_u.z() * a.cross(er);
+  };
 
   std::vector<WakeBlade> wake(static_cast<std::size_t>(L.Z));
   Eigen::VectorXd gamma = Eigen::VectorXd::Zero(NR), gamma_prev = gamma;
@@ -173,16 +210,25 @@ UnsteadyOutput run_unsteady(const Lattice& L, const VlmSettings& s, const Solver
     // 1. Convect the wake by one step and shed a new row at the trailing edges, with the
     //    midpoints of the interval it opens (the trailing edge half a step ago, convected).
     const PropellerState half = rq.kinematics.at(t - 0.5 * dt);
+    const Eigen::Vector3d axis_half = half.blade_to_ship * Eigen::Vector3d::UnitX();
     for (int b = 0; b < L.Z; ++b) {
       auto& w = wake[static_cast<std::size_t>(b)];
-      for (auto* set : {&w.rows, &w.mid})
-        for (auto& row : *set)
-          for (auto& p : row) p += conv_velocity(p, t - dt) * dt;
+      // Row k is sum(span[0..k-1]) steps old at t - dt, an interval's bend half a step older.
+      double age = 0;
+      for (std::size_t k = 0; k < w.rows.size(); ++k) {
+        for (std::size_t j = 0; j < w.rows[k].size(); ++j)
+          w.rows[k][j] += wake_velocity(w.rows[k][j], t - dt, j, age + 0.5 * dt, half.hub, axis_half) * dt;
+        if (k < w.mid.size())
+          for (std::size_t j = 0; j < w.mid[k].size(); ++j)
+            w.mid[k][j] += wake_velocity(w.mid[k][j], t - dt, j, age + dt, half.hub, axis_half) * dt;
+        if (k < w.span.size()) age += w.span[k] * dt;
+      }
       std::vector<Eigen::Vector3d> te, mid;
-      for (const auto& p : L.te[static_cast<std::size_t>(b)]) {
+      for (std::size_t j = 0; j < L.te[static_cast<std::size_t>(b)].size(); ++j) {
+        const Eigen::Vector3d& p = L.te[static_cast<std::size_t>(b)][j];
         te.push_back(st.position_of(p));
         const Eigen::Vector3d q = half.position_of(p);
-        mid.push_back(q + conv_velocity(q, t - 0.5 * dt) * (0.5 * dt));
+        mid.push_back(q + wake_velocity(q, t - 0.5 * dt, j, 0.25 * dt, half.hub, axis_half) * (0.5 * dt));
       }
       if (w.rows.empty()) {
         w.rows.push_back(std::move(te));
