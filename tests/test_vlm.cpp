@@ -30,6 +30,14 @@ PropellerModel model_of(const std::filesystem::path& file) {
   return blade_model(std::make_shared<PropellerGeometry>(io::read_propeller_geometry(file)));
 }
 
+// The KP505-equivalent and its mirror image, a left-hander.
+std::pair<PropellerModel, PropellerModel> kp505_right_and_left() {
+  const PropellerGeometry rg = io::read_propeller_geometry(propellers() / "kp505_equivalent.toml");
+  const PropellerGeometry lg(rg.name(), rg.blades(), rg.diameter(), rg.hub_ratio(), RotationSense::left_handed,
+                             rg.sections(), rg.meanline(), rg.thickness());
+  return {blade_model(std::make_shared<PropellerGeometry>(rg)), blade_model(std::make_shared<PropellerGeometry>(lg))};
+}
+
 Settings lattice(int radial, int chordwise) {
   Settings s("test");
   s.set("radial_panels", static_cast<long long>(radial));
@@ -479,11 +487,7 @@ TEST(Vlm, SteadyWakeAlignmentIteratesUntilTheForcesSettle) {
 // stay outside the hub, so the image raises K_T by about as much as with the frozen wake
 // (+1.7 %); lines let into the hub had their images thrown outside it, and K_T fell by 7 %.
 TEST(Vlm, ForceFreeWakeSettlesMirrorsAndStaysOutsideTheHub) {
-  const PropellerGeometry rg = io::read_propeller_geometry(propellers() / "kp505_equivalent.toml");
-  const PropellerGeometry lg(rg.name(), rg.blades(), rg.diameter(), rg.hub_ratio(), RotationSense::left_handed,
-                             rg.sections(), rg.meanline(), rg.thickness());
-  const PropellerModel r = blade_model(std::make_shared<PropellerGeometry>(rg));
-  const PropellerModel l = blade_model(std::make_shared<PropellerGeometry>(lg));
+  const auto [r, l] = kp505_right_and_left();
   Settings free_wake = lattice(10, 6);
   free_wake.set("wake_alignment", std::string("force_free"));
   Settings imaged = free_wake, frozen = lattice(10, 6), frozen_imaged = lattice(10, 6);
@@ -671,11 +675,7 @@ TEST(Vlm, ObliqueInflowGivesSideForceAndOncePerRevolutionLoads) {
 // reversed. The rings' vertex order turns the other way on the mirrored blade (their strengths
 // change sign); the steady wake's swirl and the time domain's dGamma/dt force must not.
 TEST(Vlm, LeftHandedIsTheMirrorImageInAnObliqueStream) {
-  const PropellerGeometry rg = io::read_propeller_geometry(propellers() / "kp505_equivalent.toml");
-  const PropellerGeometry lg(rg.name(), rg.blades(), rg.diameter(), rg.hub_ratio(), RotationSense::left_handed,
-                             rg.sections(), rg.meanline(), rg.thickness());
-  const PropellerModel r = blade_model(std::make_shared<PropellerGeometry>(rg));
-  const PropellerModel l = blade_model(std::make_shared<PropellerGeometry>(lg));
+  const auto [r, l] = kp505_right_and_left();
   ASSERT_EQ(l.sense, RotationSense::left_handed);
   const VlmSolver sr(lattice(10, 6), r), sl(lattice(10, 6), l);
   const auto a = sr.steady(0.6 * 13.4 * 0.25, 13.4, fresh_water(15)), b = sl.steady(0.6 * 13.4 * 0.25, 13.4, fresh_water(15));
