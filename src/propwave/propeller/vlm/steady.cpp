@@ -3,11 +3,11 @@
 #include <Eigen/Dense>
 #include <array>
 #include <cmath>
-#include <numeric>
 
 #include "propwave/core/constants.hpp"
 #include "propwave/core/error.hpp"
 #include "propwave/propeller/vlm/biot_savart.hpp"
+#include "propwave/propeller/vlm/steady_wake.hpp"
 
 namespace propwave::vlm {
 
@@ -20,99 +20,6 @@ double momentum_u0(double T, double VA, double R, double rho) {
 }
 
 namespace {
-
-Eigen::Vector3d rotate_x(const Eigen::Vector3d& p, double a) {
-  const double c = std::cos(a), s = std::sin(a);
-  return {p.x(), c * p.y() - s * p.z(), s * p.y() + c * p.z()};
-}
-
-// A trailing line from the trailing-edge node p0 (blade frame) into the frozen wake. Its
-// straight pieces span steady_wake_first_step_deg of the blade's turn at the trailing edge,
-// growing by wake_step_growth a piece up to steady_wake_step_deg: the chord of a coarse piece
-// just behind the trailing edge, where the last control point sits, passes inside the helix
-// and lowered K_T by 1 % at 7.5 degrees (docs/validation.md section 6, "The steady wake's pieces").
-constexpr double wake_step_growth = 1.1;
-// The pieces' turns [rad], from the trailing edge to wake_revolutions.
-std::vector<double> wake_pieces(const VlmSettings& s) {
-  const double psi_end = s.wake_revolutions * two_pi, dpsi_max = s.steady_wake_step_deg * pi / 180.0;
-  std::vector<double> out;
-  double psi = 0, dpsi = std::min(dpsi_max, s.steady_wake_first_step_deg * pi / 180.0);
-  while (psi < psi_end - 1e-9 * dpsi_max) {
-    out.push_back(dpsi);
-    psi += dpsi;
-    dpsi = std::min(dpsi_max, wake_step_growth * dpsi);
-  }
-  return out;
-}
-
-std::vector<Eigen::Vector3d> wake_leg(const Lattice& L, const VlmSettings& s, const Eigen::Vector3d& p0,
-                                      double VA, double n, double u0, double ut0) {
-  const double omega = two_pi * n;
-  std::vector<Eigen::Vector3d> pts{p0};
-  const double r = std::hypot(p0.y(), p0.z());
-  double x = p0.x(), angle = 0;
-  for (const double dpsi : wake_pieces(s)) {
-    const double dt = dpsi / omega;
-    // Convection over the step with the inflow plus the mean induced velocities: axial u_a and
-    // swirl u_t, both growing from their disc values to twice that far behind.
-    const bool aligned = s.wake_alignment != "inflow";
-    const double grow = aligned ? 1.0 + (-x) / std::sqrt(x * x + L.R * L.R) : 0.0;
-    x -= (VA + u0 * grow) * dt;
-    angle += (omega - (r > 0 ? ut0 * grow / r : 0.0)) * dt;
-    const Eigen::Vector3d turned = rotate_x(p0, -L.spin_sign * angle);
-    pts.push_back(Eigen::Vector3d(x, turned.y(), turned.z()));
-  }
-  return pts;
-}
-
-// Cylindrical velocity components (axial, radial, angular rate about x) of v at p.
-Eigen::Vector3d cylindrical_rates(const Eigen::Vector3d& p, const Eigen::Vector3d& v) {
-  const double r = std::max(std::hypot(p.y(), p.z()), 1e-12);
-  const double cy = p.y() / r, cz = p.z() / r;
-  return {v.x(), v.y() * cy + v.z() * cz, (v.z() * cy - v.y() * cz) / r};
-}
-
-// "force_free": the key blade's trailing lines traced again through the velocities at their
-// present nodes (the steady flow's streamlines in the blade frame, as in the full wake
-// alignment of Tian & Kinnas 2012), piece by piece with each piece's time dpsi / omega and the
-// mean of its two end nodes' rates, in cylindrical coordinates (a helix is traced exactly); no
-// line comes closer to the axis than r_min. Beyond the first `aligned` pieces every line goes
-// on as a helix at the radius it has reached, turning at its own mean angular rate over the
-// aligned part's last `tail` nodes and moving aft at the mean axial rate of all the lines there
-// (weighted by their radii at the trailing edge): line by line, the rolled-up tip lines' axial
-// rates vary from one iteration to the next and the far wake with them (K_T wandered by 1 %;
-// docs/validation.md section 6, "The force-free wake"). The new nodes replace the old ones by
-// half the step (relaxation). Returns each line's rates beyond the aligned part.
-std::vector<Eigen::Vector3d> retrace_free_wake(std::vector<std::vector<Eigen::Vector3d>>& legs,
-                                               const std::vector<std::vector<Eigen::Vector3d>>& vel, const std::vector<double>& dt,
-                                               std::size_t aligned, std::size_t tail, double r_min) {
-  std::vector<std::vector<Eigen::Vector3d>> rate(legs.size());
-  std::vector<Eigen::Vector3d> far(legs.size(), Eigen::Vector3d::Zero());
-  double axial = 0, weight = 0;
-  for (std::size_t j = 0; j < legs.size(); ++j) {
-    for (std::size_t k = 0; k <= aligned; ++k) rate[j].push_back(cylindrical_rates(legs[j][k], vel[j][k]));
-    for (std::size_t k = aligned + 1 - tail; k <= aligned; ++k) far[j] += rate[j][k] / static_cast<double>(tail);
-    const double r = std::hypot(legs[j][0].y(), legs[j][0].z());
-    axial += far[j].x() * r;
-    weight += r;
-  }
-  for (std::size_t j = 0; j < legs.size(); ++j) {
-    auto& P = legs[j];
-    far[j].x() = axial / weight;
-    far[j].y() = 0;  // no contraction beyond the aligned part
-    double x = P[0].x(), r = std::hypot(P[0].y(), P[0].z()), phi = std::atan2(P[0].z(), P[0].y());
-    std::vector<Eigen::Vector3d> Q{P[0]};
-    for (std::size_t k = 0; k < dt.size(); ++k) {
-      const Eigen::Vector3d w = k < aligned ? Eigen::Vector3d(0.5 * (rate[j][k] + rate[j][k + 1])) : far[j];
-      x += w.x() * dt[k];
-      r = std::max(r_min, r + w.y() * dt[k]);
-      phi += w.z() * dt[k];
-      Q.emplace_back(x, r * std::cos(phi), r * std::sin(phi));
-    }
-    for (std::size_t k = 1; k < P.size(); ++k) P[k] = 0.5 * (P[k] + Q[k]);
-  }
-  return far;
-}
 
 struct Loads {
   Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
@@ -209,42 +116,25 @@ SteadyResult solve_steady(const Lattice& L, const VlmSettings& s, const Operatin
   Eigen::VectorXd gamma = Eigen::VectorXd::Zero(NM);
   const int iterations = s.wake_alignment == "inflow" ? 1 : std::max(1, s.steady_iterations);
   res.converged = s.wake_alignment == "inflow";  // the inflow's wake needs no alignment
-  // "force_free": the key blade's trailing lines, traced anew after every solution (the other
-  // blades' are their copies turned by the blades' spacing), the first `free_pieces` pieces
-  // through the velocities at their nodes.
+  // "force_free": the trailing lines traced anew after every solution (steady_wake.hpp).
   const bool free_wake = s.wake_alignment == "force_free";
-  std::vector<std::vector<Eigen::Vector3d>> key_legs;
-  const std::vector<double> pieces = wake_pieces(s);
-  std::vector<double> piece_dt;
-  std::size_t free_pieces = 0, free_tail = 1;
-  for (const double dpsi : pieces) {
-    piece_dt.push_back(dpsi / omega);
-    if (std::accumulate(pieces.begin(), pieces.begin() + static_cast<std::ptrdiff_t>(free_pieces + 1), 0.0) <=
-        s.free_wake_revolutions * two_pi + 1e-9)
-      ++free_pieces;
-  }
-  free_pieces = std::max<std::size_t>(free_pieces, 1);
-  for (double turn = 0; free_tail < free_pieces && turn < 0.25 * two_pi; ++free_tail) turn += pieces[free_pieces - free_tail];
-  std::vector<double> turn(static_cast<std::size_t>(L.Z), 0.0);
-  for (int b = 1; b < L.Z; ++b) turn[static_cast<std::size_t>(b)] = blade_turn(L, b);
+  FreeWake traced(L, s, VA, n);
   const double free_core = std::max(delta, s.free_wake_core * L.D);
   for (int it = 0; it < iterations; ++it) {
     // Wake: per strip, +leg(j+1) - leg(j) with the strip's trailing-edge circulation, all blades.
     std::vector<Eigen::Vector3d> Vw(static_cast<std::size_t>(NM * L.N), Eigen::Vector3d::Zero());
     std::vector<std::vector<SegmentSet>> legs_all(static_cast<std::size_t>(L.Z));
-    const bool traced = free_wake && !key_legs.empty();
+    const bool use_traced = traced.traced();
+    std::vector<std::vector<Eigen::Vector3d>> first_lines;
     for (int b = 0; b < L.Z; ++b) {
       auto& legs = legs_all[static_cast<std::size_t>(b)];
       legs.resize(static_cast<std::size_t>(L.N) + 1);
       for (int j = 0; j <= L.N; ++j) {
-        std::vector<Eigen::Vector3d> pts;
-        if (traced) {
-          for (const auto& p : key_legs[static_cast<std::size_t>(j)]) pts.push_back(rotate_x(p, turn[static_cast<std::size_t>(b)]));
-        } else {
-          pts = wake_leg(L, s, L.te[static_cast<std::size_t>(b)][static_cast<std::size_t>(j)], VA, n,
-                         u_node[static_cast<std::size_t>(j)], ut_node[static_cast<std::size_t>(j)]);
-          if (free_wake && b == 0) key_legs.push_back(pts);
-        }
+        const std::vector<Eigen::Vector3d> pts =
+            use_traced ? traced.line(b, j)
+                       : frozen_wake_line(L, s, L.te[static_cast<std::size_t>(b)][static_cast<std::size_t>(j)], VA, n,
+                                          u_node[static_cast<std::size_t>(j)], ut_node[static_cast<std::size_t>(j)]);
+        if (free_wake && !use_traced && b == 0) first_lines.push_back(pts);
         for (std::size_t p = 0; p + 1 < pts.size(); ++p) {
           legs[static_cast<std::size_t>(j)].add(pts[p], pts[p + 1], 1.0);
           if (image) legs[static_cast<std::size_t>(j)].add(inverse(pts[p]), inverse(pts[p + 1]), -1.0);
@@ -375,53 +265,15 @@ SteadyResult solve_steady(const Lattice& L, const VlmSettings& s, const Operatin
       break;
     }
     if (free_wake) {
-      // The velocity at the key blade's wake nodes: onset flow, all blades' rings (with the
-      // trailing-edge closures), the whole wake and the other blades' sources, the vortices
-      // seen through the core free_core.
-      SegmentSet bound;
-      for (int b = 0; b < L.Z; ++b)
-        for (int m = 0; m < NM; ++m) {
-          const auto& q = L.ring[static_cast<std::size_t>(b * NM + m)];
-          for (std::size_t e = 0; e < 6; ++e) {
-            bound.add(q[e], q[(e + 1) % 6], gamma(m));
-            if (image) bound.add(hub_inverse(q[e], L.r_hub), hub_inverse(q[(e + 1) % 6], L.r_hub), -gamma(m));
-          }
-          if (m % L.M == L.M - 1) {
-            const auto& te = L.te[static_cast<std::size_t>(b)];
-            const auto jj = static_cast<std::size_t>(m / L.M);
-            const std::array<Eigen::Vector3d, 3> c{te[jj], L.te_mid[static_cast<std::size_t>(b)][jj], te[jj + 1]};
-            for (std::size_t e = 0; e < 2; ++e) {
-              bound.add(c[e], c[e + 1], gamma(m));
-              if (image) bound.add(hub_inverse(c[e], L.r_hub), hub_inverse(c[e + 1], L.r_hub), -gamma(m));
-            }
-          }
-        }
-      std::vector<std::vector<Eigen::Vector3d>> vel(key_legs.size());
-      for (std::size_t j = 0; j < key_legs.size(); ++j)
-        for (std::size_t k = 0; k <= free_pieces; ++k) {
-          const Eigen::Vector3d& p = key_legs[j][k];
-          vel[j].push_back(relative_inflow(p) + source_field(p) + induced_velocity(bound, p, free_core) +
-                           induced_velocity(wake, p, free_core));
-        }
-      // The induced velocities along the lines by age, for the time domain (SteadyResult):
-      // the node's velocity less the onset flow in the blade frame, cylindrical; beyond the
-      // aligned part, the far helix's rates less the onset flow's (-V_A, 0, -spin omega).
-      res.free_wake_age.assign(1, 0.0);
-      for (const double t : piece_dt) res.free_wake_age.push_back(res.free_wake_age.back() + t);
-      res.free_wake_induced.assign(key_legs.size(), {});
-      for (std::size_t j = 0; j < key_legs.size(); ++j)
-        for (std::size_t k = 0; k <= free_pieces; ++k) {
-          const Eigen::Vector3d& p = key_legs[j][k];
-          const Eigen::Vector3d c = cylindrical_rates(p, vel[j][k] - relative_inflow(p));
-          res.free_wake_induced[j].emplace_back(c.x(), c.y(), c.z() * std::max(std::hypot(p.y(), p.z()), 1e-12));
-        }
-      res.free_wake_lines = key_legs;
-      // With the hub's image the lines stay outside the hub, whose surface is a stream surface.
-      const auto far = retrace_free_wake(key_legs, vel, piece_dt, free_pieces, free_tail, image ? L.r_hub : 1e-6 * L.R);
-      for (std::size_t j = 0; j < key_legs.size(); ++j)
-        for (std::size_t k = free_pieces + 1; k < key_legs[j].size(); ++k)
-          res.free_wake_induced[j].emplace_back(far[j].x() + VA, 0.0,
-                                                (far[j].z() + L.spin_sign * omega) * std::hypot(key_legs[j][k].y(), key_legs[j][k].z()));
+      // The velocity at the wake's nodes: onset flow, all blades' rings, the whole wake and the
+      // other blades' sources, the vortices seen through the core free_core.
+      if (!traced.traced()) traced.start(std::move(first_lines));
+      const SegmentSet bound = bound_segments(L, gamma, image);
+      traced.align(
+          [&](const Eigen::Vector3d& p) -> Eigen::Vector3d {
+            return relative_inflow(p) + source_field(p) + induced_velocity(bound, p, free_core) + induced_velocity(wake, p, free_core);
+          },
+          relative_inflow, res.free_wake_age, res.free_wake_induced, res.free_wake_lines);
     }
     for (int j = 0; j <= L.N; ++j) {
       const double ua_target = s.wake_alignment == "momentum" ? u_disc : node_value(ua, j);

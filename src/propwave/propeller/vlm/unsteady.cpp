@@ -7,14 +7,10 @@
 #include "propwave/core/constants.hpp"
 #include "propwave/core/error.hpp"
 #include "propwave/propeller/vlm/biot_savart.hpp"
+#include "propwave/propeller/vlm/steady_wake.hpp"
 
 namespace propwave::vlm {
 namespace {
-
-Eigen::Vector3d rotate_x(const Eigen::Vector3d& p, double a) {
-  const double c = std::cos(a), s = std::sin(a);
-  return {p.x(), c * p.y() - s * p.z(), s * p.y() + c * p.z()};
-}
 
 struct WakeBlade {
   std::vector<std::vector<Eigen::Vector3d>> rows;  // row 0: the trailing edge now
