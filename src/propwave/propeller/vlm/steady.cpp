@@ -255,7 +255,8 @@ SteadyResult solve_steady(const Lattice& L, const VlmSettings& s, const Operatin
     };
     // "momentum": every trailing line takes the actuator disc's u_disc = (V_A/2)(sqrt(1 + C_T) - 1).
     const double u_disc = VA > 0 ? std::max(0.0, momentum_u0(T, VA, L.R, rho)) : 0.0;
-    // (The time-domain lattice convects its shed wake with it; "force_free" keeps that too.)
+    // (The time-domain lattice convects its shed wake with it; "force_free" reports it too,
+    // though its time domain convects with the traced lines' induced velocities instead.)
     if (s.wake_alignment == "momentum" || free_wake) res.u0_mps = u_disc;
     // Settled: this iteration's forces within the tolerance of the last one's (the wake is then
     // left as it was for them).

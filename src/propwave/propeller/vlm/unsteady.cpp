@@ -6,6 +6,7 @@
 
 #include "propwave/core/constants.hpp"
 #include "propwave/core/error.hpp"
+#include "propwave/core/interp.hpp"
 #include "propwave/propeller/vlm/biot_savart.hpp"
 #include "propwave/propeller/vlm/steady_wake.hpp"
 
@@ -21,6 +22,31 @@ struct WakeBlade {
   // a straight line between rows a step apart is a chord inside the helix, and next to the
   // trailing edge it lowered K_T by about 0.5 % at 6 degrees a step (docs/validation.md).
   std::vector<std::vector<Eigen::Vector3d>> mid;
+};
+
+// Vectors along each trailing line of the steady force-free wake, by age (linear, held beyond
+// the ends): its induced velocities or its points (SteadyResult::free_wake_*).
+class AlongTheLines {
+ public:
+  AlongTheLines(const std::vector<double>& age, const std::vector<std::vector<Eigen::Vector3d>>& values) {
+    for (const auto& line : values) {
+      std::array<Interpolant1D, 3> f;
+      for (int c = 0; c < 3; ++c) {
+        std::vector<double> y;
+        for (const auto& v : line) y.push_back(v(c));
+        f[static_cast<std::size_t>(c)] = Interpolant1D(age, y, InterpMethod::linear);
+      }
+      lines_.push_back(std::move(f));
+    }
+  }
+  Eigen::Vector3d at(std::size_t line, double age) const {
+    const auto& f = lines_[std::min(line, lines_.size() - 1)];
+    const double a = std::clamp(age, f[0].x_min(), f[0].x_max());
+    return {f[0](a), f[1](a), f[2](a)};
+  }
+
+ private:
+  std::vector<std::array<Interpolant1D, 3>> lines_;
 };
 
 // A bound segment with its net-strength weights over the ring strengths.
@@ -56,13 +82,12 @@ UnsteadyOutput run_unsteady(const Lattice& L, const VlmSettings& s, const Solver
   // instead, where the shed rows go (a ring ending elsewhere than the row shed a step before
   // leaves a spurious vortex pair at the trailing edge whose effect grows as the step shrinks).
   const bool free_wake = s.wake_alignment == "force_free" && !steady.free_wake_induced.empty();
+  const AlongTheLines free_lines(free_wake ? steady.free_wake_age : std::vector<double>{},
+                                 free_wake ? steady.free_wake_lines : std::vector<std::vector<Eigen::Vector3d>>{});
+  const AlongTheLines free_induced(free_wake ? steady.free_wake_age : std::vector<double>{},
+                                   free_wake ? steady.free_wake_induced : std::vector<std::vector<Eigen::Vector3d>>{});
   auto traced_back = [&](int blade, int line, double tau) -> Eigen::Vector3d {
-    const auto& ages = steady.free_wake_age;
-    const auto& P = steady.free_wake_lines[static_cast<std::size_t>(line)];
-    const auto k = std::clamp<std::size_t>(static_cast<std::size_t>(std::upper_bound(ages.begin(), ages.end(), tau) - ages.begin()), 1,
-                                           ages.size() - 1);
-    const double f = std::clamp((tau - ages[k - 1]) / (ages[k] - ages[k - 1]), 0.0, 1.0);
-    return rotate_x((1.0 - f) * P[k - 1] + f * P[k], blade_turn(L, blade));
+    return rotate_x(free_lines.at(static_cast<std::size_t>(line), tau), blade_turn(L, blade));
   };
   std::vector<std::array<Eigen::Vector3d, 7>> kutta(static_cast<std::size_t>(L.Z * L.N));
   for (int b = 0; b < L.Z; ++b)
@@ -162,15 +187,7 @@ UnsteadyOutput run_unsteady(const Lattice& L, const VlmSettings& s, const Solver
   auto wake_velocity = [&](const Eigen::Vector3d& p, double t, std::size_t line, double age, const Eigen::Vector3d& c,
                            const Eigen::Vector3d& a) -> Eigen::Vector3d {
     if (!free_wake) return conv_velocity(p, t);
-    const auto& ages = steady.free_wake_age;
-    const auto& u = steady.free_wake_induced[std::min(line, steady.free_wake_induced.size() - 1)];
-    Eigen::Vector3d c_u = u.back();
-    if (age <= ages.front()) c_u = u.front();
-    else if (age < ages.back()) {
-      const auto k = static_cast<std::size_t>(std::upper_bound(ages.begin(), ages.end(), age) - ages.begin());
-      const double f = (age - ages[k - 1]) / (ages[k] - ages[k - 1]);
-      c_u = (1.0 - f) * u[k - 1] + f * u[k];
-    }
+    const Eigen::Vector3d c_u = free_induced.at(line, age);
     const Eigen::Vector3d d = p - c, radial = d - d.dot(a) * a;
     const double r = radial.norm();
     const Eigen::Vector3d er = r > 1e-12 ? Eigen::Vector3d(radial / r) : Eigen::Vector3d::Zero();
