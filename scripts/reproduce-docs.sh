@@ -70,6 +70,11 @@ $B run examples/kcs_kp505/vlm_surrogate.toml --out $out/vlm_surrogate --jobs 1 -
 $B openwater examples/propellers/dtmb4119.toml --J 0.5,0.7,0.833,0.9 --n 10 --setting radial_panels=32 --setting chordwise_panels=12 --format csv > docs/results/vlm_dtmb4119.csv
 $B openwater examples/propellers/b5_80.toml --J 0.3:0.9:0.1 --n 12 --format csv > docs/results/vlm_b5_80.csv
 $B openwater examples/propellers/kp505_equivalent.toml --J 0.1:0.9:0.1 --n 13.4 --format csv > docs/results/vlm_kp505_equivalent.csv
+# the same with the force-free wake (docs/validation.md, "The force-free wake")
+ff="--setting wake_alignment=force_free"
+$B openwater examples/propellers/dtmb4119.toml --J 0.5,0.7,0.833,0.9 --n 10 --setting radial_panels=32 --setting chordwise_panels=12 $ff --format csv > docs/results/vlm_dtmb4119_force_free.csv
+$B openwater examples/propellers/b5_80.toml --J 0.3:0.9:0.1 --n 12 $ff --format csv > docs/results/vlm_b5_80_force_free.csv
+$B openwater examples/propellers/kp505_equivalent.toml --J 0.3:0.9:0.1 --n 13.4 $ff --format csv > docs/results/vlm_kp505_equivalent_force_free.csv
 $B bseries ../shared/data/propellers/wageningen_b_coefficients.csv --blades 5 --ae-a0 0.8 --pitch-ratio 1.0 \
    --J 0.25:0.95:0.01 --format csv > docs/results/bseries_b5_80.csv
 python3 tools/plot_vlm_openwater.py ../shared/data docs/results docs/figures/vlm_openwater.png
