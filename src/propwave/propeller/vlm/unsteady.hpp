@@ -5,7 +5,8 @@
 // trailing edge (Kutta condition: the newest ring carries the trailing-edge ring's strength,
 // implicitly, with its geometry taken from steady rotation), and every wake node is carried
 // by the local inflow plus the mean axial induced velocity of the steady solution in the ship
-// frame, so a moving propeller leaves its wake where it was. Old wake rows are merged pairwise
+// frame (with wake_alignment "force_free", the steady solution's induced velocity along its
+// traced lines, by line and age), so a moving propeller leaves its wake where it was. Old wake rows are merged pairwise
 // into coarser rows (the shed vorticity between them is spread to their ends) and dropped
 // beyond wake_revolutions. Forces: Kutta-Joukowski on the bound segments with the local
 // velocity (which carries the leading-edge suction), the unsteady term rho dGamma/dt A n, and
@@ -25,7 +26,8 @@ struct UnsteadyOutput {
   std::vector<double> strip_circulation_mean;   // key blade, averaged over the last revolution (sign as SteadyResult)
 };
 
-// 'steady' gives the wake's mean induced velocity (its u0 at the operating point).
+// 'steady' gives the wake's mean induced velocity (its u0 at the operating point) or, force-free,
+// its traced lines.
 UnsteadyOutput run_unsteady(const Lattice& L, const VlmSettings& s, const SolverRequest& rq,
                             const SteadyResult& steady);
 
