@@ -1,5 +1,6 @@
 // propwave geometry PROPELLER.toml --stl out.stl; propwave openwater PROPELLER.toml --solver vlm --J ...;
 // propwave bseries COEFFICIENTS.csv --blades Z --ae-a0 A --pitch-ratio P --J ...
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -161,9 +162,15 @@ Action add_openwater(CLI::App& app) {
     for (double J : io::parse_number_list(o->J, "--J")) {
       if (!time) {
         const vlm::SteadyResult r = solver.steady(J * n * D, n, water);
-        if (!r.converged)
+        if (!r.converged) {
+          // how far K_T still moves: its range over the last ten iterations
+          const auto last = r.KT_history.end() - std::min<std::ptrdiff_t>(10, std::ssize(r.KT_history));
+          const auto [lo, hi] = std::minmax_element(last, r.KT_history.end());
           std::cerr << "propwave: note: J " << J << ": the wake alignment had not settled after " << r.iterations
-                    << " iterations (setting steady_iterations; the forces of the last are printed)\n";
+                    << " iterations (setting steady_iterations; the forces of the last are printed; K_T ranged over "
+                    << fmt::format("{:.2f}", 100 * (*hi - *lo) / std::abs(r.KT)) << " % in the last "
+                    << (r.KT_history.end() - last) << ")\n";
+        }
         note_braking(J, r.KT);
         t.add({J, r.KT, r.KQ, 10 * r.KQ, r.eta0, r.KT_viscous, 10 * r.KQ_viscous});
         add_circulation(J, r.strip_circulation);

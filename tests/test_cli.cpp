@@ -482,6 +482,18 @@ TEST(Cli, OpenwaterTimeDomainCirculationMatchesTheSteadyOne) {
   for (std::size_t j = 0; j < s.size(); ++j) EXPECT_NEAR(t[j] / s[j], 1.0, 0.03) << j;
 }
 
+// An unsettled wake alignment is noted with how far K_T still moved over its last iterations.
+TEST(Cli, OpenwaterNotesHowFarAnUnsettledWakeStillMoves) {
+  TempDir d;
+  const auto r = run_cli("openwater '" + (source_dir() / "examples/propellers/dtmb4119.toml").string() +
+                             "' --J 0.5 --setting radial_panels=6 --setting chordwise_panels=3 --setting steady_iterations=3 "
+                             "--setting steady_tolerance=0.0 --format csv",
+                         d);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.err.find("had not settled after 3 iterations"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("% in the last 3"), std::string::npos) << r.err;
+}
+
 TEST(CliBadInput, OpenwaterUnknownSetting) {
   TempDir d;
   expect_exit_2("openwater '" + (source_dir() / "examples/propellers/dtmb4119.toml").string() + "' --setting radial_pannels=10",
